@@ -119,6 +119,25 @@ def _cmd_calibrate(args):
     return 0
 
 
+def _cmd_sweep(args):
+    from . import sweep
+    specs = [sweep.load_spec(f) for f in args.spec]
+    if args.seeds:
+        for s in specs:
+            s["seeds"] = list(range(1, args.seeds + 1))
+    names = [s["study"] for s in specs]
+    if len(set(names)) != len(names):
+        raise ToolError(f"two sweep files name the same study: {', '.join(names)}")
+    studies, errors, wall = sweep.run_sweeps(specs, args.outdir, jobs=args.jobs,
+                                             quiet=not args.verbose, collect=args.collect)
+    print(sweep.fmt_table(studies))
+    print(f"sweep: {wall:.0f} s; summaries under {args.outdir}/<study>/"
+          + (f"; merged into {args.collect}" if args.collect else ""))
+    for e in errors:
+        print(f"rockdem_tools: failed run: {e}", file=sys.stderr)
+    return 1 if errors else 0
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="rockdem_tools",
                                 description="ROCKDEM tools: demo run, crack statistics, plots")
@@ -152,6 +171,16 @@ def build_parser():
     cal.add_argument("-o", "--outdir", required=True, help="output folder")
     cal.add_argument("--json-name", default=None, help="summary name (calibration-<set>.json)")
     cal.set_defaults(func=_cmd_calibrate)
+
+    sw = sub.add_parser("sweep", help="parametric sweep(s) with ensembles of seeds (resumable)")
+    sw.add_argument("spec", nargs="+", help="sweep file(s), YAML or JSON (see rockdem_tools.sweep)")
+    sw.add_argument("-o", "--outdir", default="results/sweeps", help="output folder (results/sweeps)")
+    sw.add_argument("--jobs", type=int, default=2, help="runs side by side (2 = both cores)")
+    sw.add_argument("--seeds", type=int, help="override the seeds per point: 1..N")
+    sw.add_argument("--collect", help="merge the study summaries into this JSON "
+                    "(e.g. doc/results/parametric.json)")
+    sw.add_argument("-v", "--verbose", action="store_true", help="progress of each LAMMPS run")
+    sw.set_defaults(func=_cmd_sweep)
 
     d = sub.add_parser("plate", help="run the bonded-plate fracture example and write a report")
     d.add_argument("--outdir", default="results/demo",
