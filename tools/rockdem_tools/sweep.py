@@ -285,7 +285,11 @@ def run_sweeps(specs, out, jobs=2, quiet=True, collect=None, log=print):
     summary.json + PNG under out/<study>/ and, when collect is given, merge the studies into
     that parametric.json (existing studies of other names are kept)."""
     out = Path(out)
-    work = [(s, v, k) for s in specs for v in s["values"] for k in s["seeds"]]
+    # seed-major order: an interrupted (or time-boxed) sweep has every point at fewer seeds
+    # rather than some studies complete and others empty
+    nseed = max(len(s["seeds"]) for s in specs)
+    work = [(s, v, s["seeds"][i]) for i in range(nseed) for s in specs for v in s["values"]
+            if i < len(s["seeds"])]
     t0 = time.time()
     todo = [w for w in work if not _finished(w, out)]
     log(f"sweep: {len(work)} runs, {len(work) - len(todo)} already finished, {len(todo)} to do, "
