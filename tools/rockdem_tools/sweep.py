@@ -25,8 +25,9 @@ started again with the same command, redoes nothing that finished. Runs go side 
 import hashlib
 import json
 import os
-import threading
 import re
+import sys
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -64,7 +65,10 @@ def check_spec(spec, where="sweep"):
     if unknown:
         raise ToolError(f"{where}: unknown key(s) {', '.join(sorted(unknown))}")
     s = dict(DEFAULTS, **spec)
-    runner.read_parameters(s["base"])   # unknown set: clear message
+    try:
+        runner.read_parameters(s["base"])
+    except runner.RunError as e:
+        raise ToolError(f"{where}: {e}") from None
     if not re.fullmatch(r"[A-Za-z0-9_.-]+", str(s["study"])):
         raise ToolError(f"{where}: study name '{s['study']}' must be letters, digits, _ . -")
     if not isinstance(s["values"], list) or not s["values"]:
@@ -122,6 +126,14 @@ def _write_atomic(path, obj):
 
 _locks = {}
 _locks_guard = threading.Lock()
+_print_guard = threading.Lock()
+
+
+def say(msg):
+    """One whole line per message: print() from two threads interleaves its pieces."""
+    with _print_guard:
+        sys.stdout.write(msg + "\n")
+        sys.stdout.flush()
 
 
 def _lock(path):
@@ -129,7 +141,7 @@ def _lock(path):
         return _locks.setdefault(str(path), threading.Lock())
 
 
-def run_point(spec, value, seed, out, quiet=True, log=print, specimen_root=None):
+def run_point(spec, value, seed, out, quiet=True, log=say, specimen_root=None):
     """One (value, seed) run: genesis, then the tests; each step skipped when its marker says
     it finished with the same settings. Returns the per-run record (also in run.json)."""
     out = Path(out)
@@ -280,7 +292,7 @@ def plot_study(name, entry, path):
     plt.close(fig)
 
 
-def run_sweeps(specs, out, jobs=2, quiet=True, collect=None, log=print):
+def run_sweeps(specs, out, jobs=2, quiet=True, collect=None, log=say):
     """Run every (study, value, seed) not yet finished, jobs at a time; then write each study's
     summary.json + PNG under out/<study>/ and, when collect is given, merge the studies into
     that parametric.json (existing studies of other names are kept)."""

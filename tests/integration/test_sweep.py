@@ -1,0 +1,132 @@
+"""The parametric sweep driver (tools/rockdem sweep): sweep-file checks, a real sweep that is
+killed (SIGKILL, process group) after its first finished run and started again with the same
+command, which must finish without redoing any finished run or specimen."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tools"))
+from rockdem_tools import ToolError, sweep  # noqa: E402
+
+TINY = """study: tiny
+base: ldb-parametric
+parameter: mu
+values: [0.0, 0.5]
+test_vars: {p_mu: "{v}"}
+tests: [ucs, brazilian]
+seeds: 2
+width_mm: 8
+height_mm: 16
+"""
+
+
+def _cli(args, **kw):
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "tools"))
+    return subprocess.Popen([sys.executable, "-m", "rockdem_tools", "sweep"] + args, cwd=ROOT,
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, **kw)
+
+
+@pytest.mark.parametrize("text, message", [
+    (TINY.replace("ldb-parametric", "no-such-set"), "unknown parameter set 'no-such-set'"),
+    (TINY.replace("study: tiny\n", ""), "missing key(s) study"),
+    (TINY.replace("[ucs, brazilian]", "[ucs, shear]"), "unknown test 'shear'"),
+    (TINY.replace("[ucs, brazilian]", "[brazilian]"), "must include ucs"),
+    (TINY.replace("seeds: 2", "seeds: 0"), "seeds must be >= 1"),
+    (TINY.replace("values: [0.0, 0.5]", "values: []"), "values must be a non-empty list"),
+    (TINY + "colour: red\n", "unknown key(s) colour"),
+    (TINY.replace("width_mm: 8", "width_mm: -8"), "width_mm must be > 0"),
+])
+def test_bad_sweep_file(tmp_path, text, message):
+    f = tmp_path / "bad.yaml"
+    f.write_text(text)
+    with pytest.raises(ToolError) as e:
+        sweep.load_spec(f)
+    assert message in str(e.value)
+    p = _cli([str(f), "-o", str(tmp_path / "out")])
+    out = p.communicate(timeout=60)[0]
+    assert p.returncode != 0 and message in out
+
+
+def test_missing_sweep_file(tmp_path):
+    p = _cli([str(tmp_path / "nope.yaml")])
+    out = p.communicate(timeout=60)[0]
+    assert p.returncode != 0 and "not found" in out
+
+
+def _snapshot(out):
+    """mtime and content of every completion marker."""
+    snap = {}
+    for pat in ("*/*/seed*/run.json", "*/*/seed*/*/test.done", "specimens/*/seed*/genesis.done"):
+        for f in out.glob(pat):
+            snap[str(f.relative_to(out))] = (f.stat().st_mtime_ns, f.read_text())
+    return snap
+
+
+def test_sweep_killed_and_resumed(lmp, tmp_path):
+    spec = tmp_path / "tiny.yaml"
+    spec.write_text(TINY)
+    out = tmp_path / "out"
+    collect = tmp_path / "parametric.json"
+    args = [str(spec), "-o", str(out), "--collect", str(collect)]
+    p = _cli(args, start_new_session=True)
+    t0 = time.time()
+    while not list(out.glob("tiny/*/seed*/run.json")):
+        assert p.poll() is None, "the sweep ended before it could be killed: " + p.stdout.read()
+        assert time.time() - t0 < 300, "no run finished within 300 s"
+        time.sleep(0.2)
+    os.killpg(p.pid, signal.SIGKILL)    # the driver and its LAMMPS children, mid-run
+    p.wait()
+    before = _snapshot(out)
+    finished = [k for k in before if k.endswith("run.json")]
+    assert 1 <= len(finished) < 4, finished
+    assert not collect.exists()
+
+    p = _cli(args)
+    log = p.communicate(timeout=600)[0]
+    assert p.returncode == 0, log
+    assert f"{len(finished)} already finished, {4 - len(finished)} to do" in log
+    after = _snapshot(out)
+    for k, v in before.items():                  # nothing finished was redone
+        assert after[k] == v, f"{k} was rewritten on resume"
+    runs = sorted(k for k in after if k.endswith("run.json"))
+    assert len(runs) == 4
+    # two specimens (one per seed) shared by both friction values, each made once
+    gen = [k for k in after if k.endswith("genesis.done")]
+    assert len(gen) == 2
+    assert sum(line.strip().startswith("genesis") for line in log.splitlines()) == \
+        2 - sum(k.endswith("genesis.done") for k in before), log
+    recs = [json.loads((out / k).read_text()) for k in runs]
+    assert sorted((r["value"], r["seed"]) for r in recs) == [(0.0, 1), (0.0, 2), (0.5, 1), (0.5, 2)]
+    for r in recs:
+        d = r["derived"]
+        assert d["sigma_c_MPa"] > 0 and d["sigma_t_MPa"] > 0
+        assert d["ratio_t_c"] == pytest.approx(d["sigma_t_MPa"] / d["sigma_c_MPa"])
+    # every crack file of a resumed test is whole: the test that was cut off was rerun from
+    # its start, not appended to
+    for r in recs:
+        for t in r["tests"].values():
+            lines = Path(t["dir"], "cracks.txt").read_text().splitlines()
+            rows = [l for l in lines if l and not l.startswith("#")]
+            ids = [tuple(l.split()[3:5]) for l in rows]
+            assert len(ids) == len(set(ids)), "a broken bond logged twice"
+    study = json.loads(collect.read_text())["studies"]["tiny"]
+    for key in ("parameter", "values", "ratio_t_c", "lateral_strain_80", "sigma_c_MPa",
+                "sigma_t_MPa", "seeds"):
+        assert key in study
+    assert study["values"] == [0.0, 0.5] and study["seeds"] == 2
+    assert all(n == 2 for n in study["ratio_t_c"]["n"])
+    assert (out / "tiny" / "tiny.png").stat().st_size > 10000
+
+    # a third start does nothing at all
+    p = _cli(args)
+    log = p.communicate(timeout=120)[0]
+    assert p.returncode == 0 and "4 already finished, 0 to do" in log
+    assert _snapshot(out) == after
