@@ -8,6 +8,8 @@
   elasticity within 2 %, and agree with stress/atom + reduce/region within 5 %;
 - rotating the loading by 30 degrees rotates the sigma1 angle by 30 +- 1 degrees;
 - velocity gradient exact for an affine velocity field, across periodic images too;
+- rigid two-disk clumps in a servo-confined block: all bodies sum to the walls' force moments,
+  lines of small circles to the axial wall stress (section equilibrium);
 - bodies: with every clump one disk the clump-aware stress equals the free-disk one to
   round-off; two-disk bodies in the homogeneous state still give the box stress;
 - 1 vs 2 MPI ranks and newton on/off identical to round-off, with a circle straddling the
@@ -312,3 +314,72 @@ def test_circle_stress_equals_servo_wall_stress(lmp, monkeypatch):
         errs.append(abs(th[f"c_circ[{k}][2]"][-1] / axial - 1))
     print(f"circle vs wall stresses: max rel err {max(errs):.3e} (side {side:.4g}, axial {axial:.4g})")
     assert max(errs) < 0.03
+
+
+def test_rigid_clump_circle_stress_in_a_servo_confined_block(lmp, monkeypatch):
+    """The servo-confined block of the test above made of rigid two-disk clumps (rock/clump mode
+    existing, fix rock/rigid; bonds only between clumps). Checks of the clump-aware stress
+    (each clump's external contacts and bonds, branch from the clump centroid):
+    - a circle holding every body returns the walls' force moments exactly (static
+      equilibrium: sum over bodies = sum over the wall contacts of x f), within 0.5 %;
+    - section equilibrium: small circles tiling the width on three horizontal lines average
+      to the axial wall stress within 2 % on each line. The field itself is not uniform: the
+      clumps all lie along one lattice direction (60 deg), the block is anisotropic and the
+      load runs diagonally (on a line sigma_yy goes from 1.10 to 0.84 of the mean), so single
+      interior circles read 4-6 % above the wall stress where the first test reads 1.2 %;
+    - taking the members as free disks misses the rigid bodies' internal forces: > 10 % off."""
+    import math
+    import test_wall as tw
+    monkeypatch.setattr(tw, "NXS", 24)
+    monkeypatch.setattr(tw, "NYS", 41)
+    a = tw.A
+    h = a * math.sqrt(3) / 2
+    W = (tw.NXS - 0.5) * a
+    H = (tw.NYS - 1) * h
+    spots = ((0.5, 0.5), (0.4, 0.35), (0.6, 0.65))
+    big = 2 * H
+    circles = " ".join(f"{W * fx} {H * fy} {0.25 * W}" for fx, fy in spots) + f" {W / 2} {H / 2} {big}"
+    NR = 6
+    circles += "".join(f" {(k + 0.5) * W / NR} {H * fy} {W / (2 * NR)}" for fy in (0.3, 0.5, 0.7) for k in range(NR))
+    extra = (f"compute circ all rock/circle {circles}\n"
+             f"compute cfree all rock/circle {circles} bodies atom\n")
+    deck = tw.confined_specimen(steps=8000, extra=extra)
+    # clumps: the two basis disks of each lattice cell (neighbours at distance a)
+    bonds = tw.bond_all(0.999 * a, 1.001 * a)
+    assert bonds in deck
+    deck = deck.replace(bonds, "variable mid atom floor((id+1)/2)\nset group all mol v_mid\n"
+                        "rock/clump all mode existing infile clumps.rigid group clumped\n"
+                        f"rock/bonds all all 1 gap {1e-3 * a}\n")
+    dyn = "fix damp all rock/damping 0.7\nfix nve all nve/sphere disc\n"
+    assert dyn in deck
+    deck = deck.replace(dyn, "fix rb clumped rock/rigid damping 0.7 molecule infile clumps.rigid\n")
+    cols = " ".join(f"c_circ[{k}][{j}]" for k in range(1, 5 + 3 * NR) for j in (1, 2)) + \
+        " c_cfree[1][1] c_cfree[1][2] f_left[3] f_right[3] f_bot[4] f_top[4]"
+    deck = deck.replace("thermo_style custom step f_left[10]", f"thermo_style custom step {cols} f_left[10]")
+    th = lmp(deck).thermo()
+    last = {k: v[-1] for k, v in th.items()}
+    side = 0.5 * (-last["f_left[1]"] + last["f_right[1]"]) / (tw.NYS * h)
+    axial = 0.5 * (last["f_top[2]"] - last["f_bot[2]"]) / (tw.NXS * a)
+    assert axial > 3 * side > 0, "the block must be loaded axially well past the confinement"
+    # the walls' force moments (compression positive) over the big circle's area
+    area = math.pi * big ** 2
+    mxx = (last["f_left[3]"] * last["f_left[1]"] + last["f_right[3]"] * last["f_right[1]"]) / area
+    myy = (last["f_bot[4]"] * last["f_bot[2]"] + last["f_top[4]"] * last["f_top[2]"]) / area
+    glob = (last["c_circ[4][1]"] / mxx - 1, last["c_circ[4][2]"] / myy - 1)
+    errs = []
+    for k in (1, 2, 3):
+        errs.append(last[f"c_circ[{k}][1]"] / side - 1)
+        errs.append(last[f"c_circ[{k}][2]"] / axial - 1)
+    rows = []
+    for r in range(3):
+        row = [last[f"c_circ[{5 + r * NR + k}][2]"] / axial for k in range(NR)]
+        rows.append(sum(row) / NR - 1)
+        print(f"line {r}: sigma_yy / axial wall stress " + " ".join(f"{v:.3f}" for v in row))
+    free = max(abs(last["c_cfree[1][1]"] / side - 1), abs(last["c_cfree[1][2]"] / axial - 1))
+    print(f"rigid clumps: all bodies vs wall moments {glob[0]:+.2e} {glob[1]:+.2e}; line means "
+          f"{', '.join(f'{e:+.3f}' for e in rows)}; interior "
+          f"circles vs wall stresses {', '.join(f'{e:+.3f}' for e in errs)}; members as free "
+          f"disks {free:.3f}")
+    assert max(abs(g) for g in glob) < 0.005
+    assert max(abs(e) for e in rows) < 0.02
+    assert free > 0.10
