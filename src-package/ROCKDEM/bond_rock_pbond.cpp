@@ -21,6 +21,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "physics/dynamics.h"
 #include "physics/random.h"
 #include "rock_force_visitor.h"
 
@@ -436,7 +437,7 @@ double BondRockPBond::equilibrium_distance(int /*type*/)
 
 /* ---------------------------------------------------------------------- */
 
-void BondRockPBond::add_stiffness(double *kt, double *kr)
+void BondRockPBond::add_stiffness(double **k)
 {
   double **x = atom->x;
   const double *radius = atom->radius;
@@ -451,17 +452,13 @@ void BondRockPBond::add_stiffness(double *kt, double *kr)
     const ROCKDEM::PBondGeom g = ROCKDEM::pbond_geometry(params[type].law, ri, rj);
     const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
     const double r = sqrt(dx * dx + dy * dy);
+    if (r <= 0.0) continue;
+    const double nx = dx / r, ny = dy / r;
     const double ai = ri + 0.5 * (r - ri - rj), aj = r - ai;
-    const double kn = g.kn * g.area, ks = g.ks * g.area;
-    const double ktrans = std::max(kn, ks), krot = g.kn * g.inertia;
-    if (newton_bond || i < nlocal) {
-      kt[i] += ktrans;
-      kr[i] += krot + ks * ai * ai;
-    }
-    if (newton_bond || j < nlocal) {
-      kt[j] += ktrans;
-      kr[j] += krot + ks * aj * aj;
-    }
+    const double kn = g.kn * g.area, ks = g.ks * g.area, kbend = g.kn * g.inertia;
+    if (newton_bond || i < nlocal) ROCKDEM::add_interaction_stiffness(k[i], kn, ks, nx, ny, ai, kbend);
+    if (newton_bond || j < nlocal)
+      ROCKDEM::add_interaction_stiffness(k[j], kn, ks, -nx, -ny, aj, kbend);
   }
 }
 

@@ -39,7 +39,8 @@ class BondRockPBond : public Bond {
 
   // add each intact bond's translational and rotational stiffness to its two atoms
   // (owned and ghost), for the critical time step
-  void add_stiffness(double *kt, double *kr);
+  // critical-step stiffness sums per atom (ROCKDEM::StiffnessSum layout)
+  void add_stiffness(double **k);
   // report every intact bond's force and moment on each of its owned atoms (current state)
   void visit_forces(class RockForceVisitor &v);
 

@@ -1,8 +1,11 @@
 /* ----------------------------------------------------------------------
    ROCKDEM package for LAMMPS: critical time step (model.md section 6).
-   For each disk: kt = sum over its contacts and bonds of max(normal, shear) stiffness,
+   For each free disk: kt = sum over its contacts and bonds of max(normal, shear) stiffness,
    kr = sum of bond rotational stiffness kn I plus the shear springs' lever-arm terms
    ks a^2; dt_b = min(sqrt(m/kt), sqrt(I/kr)) with the disc inertia I = m R^2 / 2.
+   For each rigid clump (the atoms of a rigid-body fix, by molecule ID) the same with the
+   body's mass, its disc inertia about the centroid and its members' external contacts and
+   bonds, the rotational stiffness taken about the centroid.
    The recommended step is safety x min dt_b; a larger timestep is warned about.
 ------------------------------------------------------------------------- */
 
@@ -15,6 +18,7 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "pair_rock_contact.h"
 #include "update.h"
 
@@ -23,6 +27,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -32,7 +37,7 @@ using namespace FixConst;
 ------------------------------------------------------------------------- */
 
 FixRockTimestep::FixRockTimestep(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), safety(0.8), dt_crit(0.0), warned(0), nmax(0), kt(nullptr), kr(nullptr),
+    Fix(lmp, narg, arg), safety(0.8), dt_crit(0.0), warned(0), nmax(0), k(nullptr), nbodies(0),
     pair(nullptr), bond(nullptr)
 {
   scalar_flag = 1;
@@ -41,7 +46,7 @@ FixRockTimestep::FixRockTimestep(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
-  comm_reverse = 2;
+  comm_reverse = ROCKDEM::K_NUM;
   nevery = 0;
 
   int iarg = 3;
@@ -69,8 +74,7 @@ FixRockTimestep::FixRockTimestep(LAMMPS *lmp, int narg, char **arg) :
 
 FixRockTimestep::~FixRockTimestep()
 {
-  memory->destroy(kt);
-  memory->destroy(kr);
+  memory->destroy(k);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -114,33 +118,44 @@ void FixRockTimestep::evaluate(bool report)
   const int nall = atom->nlocal + atom->nghost;
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
-    memory->destroy(kt);
-    memory->destroy(kr);
-    memory->create(kt, nmax, "rock/timestep:kt");
-    memory->create(kr, nmax, "rock/timestep:kr");
+    memory->destroy(k);
+    memory->create(k, nmax, ROCKDEM::K_NUM, "rock/timestep:k");
   }
-  for (int i = 0; i < nall; i++) kt[i] = kr[i] = 0.0;
-  if (pair) pair->add_stiffness(kt, kr);
-  if (bond) bond->add_stiffness(kt, kr);
+  for (int i = 0; i < nall; i++)
+    for (int m = 0; m < ROCKDEM::K_NUM; m++) k[i][m] = 0.0;
+  if (pair) pair->add_stiffness(k);
+  if (bond) bond->add_stiffness(k);
   comm->reverse_comm(this);
+
+  // atoms of rigid-body fixes with a molecule ID are clump members: timed as bodies
+  int clumpbits = 0;
+  if (atom->molecule_flag)
+    for (const auto &ifix : modify->get_fix_list())
+      if (ifix->rigid_flag) clumpbits |= ifix->groupbit;
 
   const double *rmass = atom->rmass;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
+  const tagint *mol = atom->molecule;
   double dtmin = std::numeric_limits<double>::infinity();
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    if ((mask[i] & clumpbits) && mol[i] > 0) continue;
     const double inertia = 0.5 * rmass[i] * radius[i] * radius[i];
-    dtmin = std::fmin(dtmin, ROCKDEM::body_critical_dt(rmass[i], inertia, kt[i], kr[i]));
+    dtmin = std::fmin(dtmin, ROCKDEM::body_critical_dt(rmass[i], inertia, k[i][ROCKDEM::K_T],
+                                                       k[i][ROCKDEM::K_R]));
   }
+  nbodies = 0;
+  if (clumpbits) dtmin = std::fmin(dtmin, clumps_critical_dt(clumpbits));
   MPI_Allreduce(&dtmin, &dt_crit, 1, MPI_DOUBLE, MPI_MIN, world);
 
   const double dt = update->dt;
   if (comm->me == 0 && report)
     utils::logmesg(lmp,
-                   "rock/timestep: critical time step {:.6g} (body estimate), safety {} -> "
+                   "rock/timestep: critical time step {:.6g} (body estimate{}), safety {} -> "
                    "recommended {:.6g}; timestep {:.6g} = {:.3f} x critical\n",
-                   dt_crit, safety, safety * dt_crit, dt, dt / dt_crit);
+                   dt_crit, nbodies ? fmt::format(", {} rigid clumps as bodies", nbodies) : "",
+                   safety, safety * dt_crit, dt, dt / dt_crit);
   if (dt > safety * dt_crit && !warned) {
     warned = 1;
     if (comm->me == 0)
@@ -149,6 +164,69 @@ void FixRockTimestep::evaluate(bool report)
                      "({} x critical {:.6g}): expect an unstable run",
                      dt, safety * dt_crit, safety, dt_crit);
   }
+}
+
+/* ----------------------------------------------------------------------
+   min over the rigid clumps with a member in the group of the body's critical step: mass M,
+   disc inertia about the mass centroid X, kt of all members' external interactions (those
+   inside a clump are excluded from the neighbor list and never bonded), kr about X
+------------------------------------------------------------------------- */
+
+double FixRockTimestep::clumps_critical_dt(int clumpbits)
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  const double *rmass = atom->rmass;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const tagint *mol = atom->molecule;
+  const imageint *image = atom->image;
+
+  tagint mymax = 0, maxmol = 0;
+  for (int i = 0; i < nlocal; i++)
+    if ((mask[i] & clumpbits) && mol[i] > mymax) mymax = mol[i];
+  MPI_Allreduce(&mymax, &maxmol, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (maxmol <= 0) return std::numeric_limits<double>::infinity();
+  const size_t n = (size_t) maxmol + 1;
+
+  // pass 1: mass, first moments (unwrapped), members in the group
+  std::vector<double> loc(4 * n, 0.0), sum(4 * n, 0.0);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & clumpbits) || mol[i] <= 0) continue;
+    const size_t m = (size_t) mol[i];
+    double xu[3];
+    domain->unmap(x[i], image[i], xu);
+    loc[4 * m] += rmass[i];
+    loc[4 * m + 1] += rmass[i] * xu[0];
+    loc[4 * m + 2] += rmass[i] * xu[1];
+    if (mask[i] & groupbit) loc[4 * m + 3] += 1.0;
+  }
+  MPI_Allreduce(loc.data(), sum.data(), (int) (4 * n), MPI_DOUBLE, MPI_SUM, world);
+
+  // pass 2: inertia about the centroid, kt, kr about the centroid
+  std::vector<double> loc2(3 * n, 0.0), sum2(3 * n, 0.0);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & clumpbits) || mol[i] <= 0) continue;
+    const size_t m = (size_t) mol[i];
+    double xu[3];
+    domain->unmap(x[i], image[i], xu);
+    const double dx = xu[0] - sum[4 * m + 1] / sum[4 * m];
+    const double dy = xu[1] - sum[4 * m + 2] / sum[4 * m];
+    loc2[3 * m] += rmass[i] * (0.5 * radius[i] * radius[i] + dx * dx + dy * dy);
+    loc2[3 * m + 1] += k[i][ROCKDEM::K_T];
+    loc2[3 * m + 2] += ROCKDEM::rotational_stiffness_about(k[i], dx, dy);
+  }
+  MPI_Allreduce(loc2.data(), sum2.data(), (int) (3 * n), MPI_DOUBLE, MPI_SUM, world);
+
+  double dtmin = std::numeric_limits<double>::infinity();
+  for (size_t m = 1; m < n; m++) {
+    if (sum[4 * m] <= 0.0) continue;
+    nbodies++;
+    if (sum[4 * m + 3] <= 0.0) continue;
+    dtmin = std::fmin(dtmin, ROCKDEM::body_critical_dt(sum[4 * m], sum2[3 * m], sum2[3 * m + 1],
+                                                       sum2[3 * m + 2]));
+  }
+  return dtmin;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -173,10 +251,8 @@ double FixRockTimestep::compute_vector(int n)
 int FixRockTimestep::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int i = first; i < first + n; i++) {
-    buf[m++] = kt[i];
-    buf[m++] = kr[i];
-  }
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < ROCKDEM::K_NUM; c++) buf[m++] = k[i][c];
   return m;
 }
 
@@ -185,15 +261,13 @@ int FixRockTimestep::pack_reverse_comm(int n, int first, double *buf)
 void FixRockTimestep::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
-  for (int i = 0; i < n; i++) {
-    kt[list[i]] += buf[m++];
-    kr[list[i]] += buf[m++];
-  }
+  for (int i = 0; i < n; i++)
+    for (int c = 0; c < ROCKDEM::K_NUM; c++) k[list[i]][c] += buf[m++];
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixRockTimestep::memory_usage()
 {
-  return 2.0 * nmax * sizeof(double);
+  return (double) ROCKDEM::K_NUM * nmax * sizeof(double);
 }

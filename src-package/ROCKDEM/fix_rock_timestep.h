@@ -34,11 +34,13 @@ class FixRockTimestep : public Fix {
   double dt_crit;    // min over bodies of min(sqrt(m/kt), sqrt(I/kr)), before the safety factor
   int warned;
   int nmax;
-  double *kt, *kr;
+  double **k;    // per atom: ROCKDEM::StiffnessSum sums of its contacts and bonds
+  int nbodies;   // rigid clumps in the last evaluation
   class PairRockContact *pair;
   class BondRockPBond *bond;
 
   void evaluate(bool report);
+  double clumps_critical_dt(int clumpbits);
 };
 
 }    // namespace LAMMPS_NS

@@ -23,6 +23,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "physics/dynamics.h"
 #include "rock_force_visitor.h"
 
 #include <cmath>
@@ -257,7 +258,7 @@ void PairRockContact::compute(int eflag, int vflag)
 
 /* ---------------------------------------------------------------------- */
 
-void PairRockContact::add_stiffness(double *kt, double *kr)
+void PairRockContact::add_stiffness(double **k)
 {
   double **x = atom->x;
   const double *radius = atom->radius;
@@ -274,15 +275,14 @@ void PairRockContact::add_stiffness(double *kt, double *kr)
       const double rsq = dx * dx + dy * dy;
       if (rsq >= radsum * radsum) continue;
       const ROCKDEM::ContactLaw &c = law[type[i]][type[j]];
-      const double overlap = radsum - sqrt(rsq);
-      const double ai = radius[i] - 0.5 * overlap, aj = radius[j] - 0.5 * overlap;
-      const double ktrans = std::max(c.kn, c.ks);
-      kt[i] += ktrans;
-      kr[i] += c.ks * ai * ai;
-      if (newton_pair || j < nlocal) {
-        kt[j] += ktrans;
-        kr[j] += c.ks * aj * aj;
-      }
+      const double r = sqrt(rsq);
+      const double overlap = radsum - r;
+      const double nx = dx / r, ny = dy / r;
+      ROCKDEM::add_interaction_stiffness(k[i], c.kn, c.ks, nx, ny, radius[i] - 0.5 * overlap,
+                                         0.0);
+      if (newton_pair || j < nlocal)
+        ROCKDEM::add_interaction_stiffness(k[j], c.kn, c.ks, -nx, -ny,
+                                           radius[j] - 0.5 * overlap, 0.0);
     }
   }
 }

@@ -38,7 +38,8 @@ class PairRockContact : public PairGranHookeHistory {
   void *extract(const char *, int &) override;
 
   // add each touching contact's stiffness to its two atoms (owned and ghost)
-  void add_stiffness(double *kt, double *kr);
+  // critical-step stiffness sums per atom (ROCKDEM::StiffnessSum layout)
+  void add_stiffness(double **k);
   // report every touching contact's force on each of its owned atoms (current state)
   void visit_forces(class RockForceVisitor &v);
 

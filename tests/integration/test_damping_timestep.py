@@ -106,6 +106,60 @@ def test_timestep_above_safe_step_is_warned(lmp, factor, warned):
     assert ("WARNING: Fix rock/timestep: timestep" in res.output) == warned
 
 
+def clump_dt_deck(gap, np_ranks=1):
+    """A rigid two-disk clump (disks 1, 2 at x = 0, 2R) bonded by disk 2 to a free disk 3
+    at 4R + gap; rock/timestep on the clump alone (ts) and on all disks (tsall)."""
+    return header() + f"""
+region box block {-5 * R} {10 * R} {-5 * R} {5 * R} -0.5 0.5 units box
+create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
+create_atoms 1 single 0.0 0.0 0.0 units box
+create_atoms 1 single {2 * R} 0.0 0.0 units box
+create_atoms 1 single {4 * R + gap} 0.0 0.0 units box
+set type 1 diameter {2 * R}
+set type 1 density/disc {RHO}
+set atom 1*2 mol 1
+set atom 3 mol 2
+pair_style rock/contact
+pair_coeff * * 1.4e9 2.5 0.5
+bond_style rock/pbond
+bond_coeff 1 1.4e9 2.5 1.0 1e12 0 1e12 0
+rock/clump all mode existing infile clumps.rigid group clumped
+neighbor {0.5 * R} bin
+rock/bonds all all 1 gap {2 * gap}
+group free subtract all clumped
+fix rb clumped rock/rigid damping 0.0 molecule infile clumps.rigid
+fix nve free nve/sphere disc
+fix 2d all enforce2d
+fix ts clumped rock/timestep
+fix tsall all rock/timestep
+timestep 1e-9
+thermo_style custom step f_ts[1] f_tsall[1]
+thermo_modify format float %.17g
+run 0
+"""
+
+
+def test_critical_timestep_of_a_rigid_clump(lmp):
+    """The clump is timed as one body: mass 2m, disc inertia about its centroid 3 m R^2, the
+    external bond's translational stiffness and its rotational stiffness about the centroid
+    kn I + ks A (2R + gap/2)^2 (the bond's normal passes through the centroid), not per disk."""
+    gap = 1e-3 * R
+    for np_ranks in (1, 2):
+        th = lmp(clump_dt_deck(gap), np_ranks=np_ranks, subdir=f"clump{np_ranks}").thermo()
+        kn_a = 1.4e9
+        ks_a = kn_a / 2.5
+        kbend = 1.4e9 / (2 * R) * (2.0 / 3.0) * R ** 3
+        a2 = R + 0.5 * gap
+        body = min(math.sqrt(2 * MASS / kn_a),
+                   math.sqrt(3 * MASS * R * R / (kbend + ks_a * (R + a2) ** 2)))
+        disk3 = min(math.sqrt(MASS / kn_a),
+                    math.sqrt(0.5 * MASS * R * R / (kbend + ks_a * a2 ** 2)))
+        assert th["f_ts[1]"][-1] == pytest.approx(body, rel=1e-12)
+        assert th["f_tsall[1]"][-1] == pytest.approx(min(body, disk3), rel=1e-12)
+        # the member disk alone would have given the free-disk value (about 2/3 of the body's)
+        assert body > 1.3 * disk3
+
+
 def damped_plate(split):
     """A bonded hex plate pulled apart with damping on every disk, run as one run or split
     in two runs (optionally through a restart file)."""

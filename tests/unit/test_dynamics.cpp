@@ -100,3 +100,42 @@ TEST(CriticalDt, ScalesAsSqrtMassOverStiffness)
   EXPECT_DOUBLE_EQ(body_critical_dt(8.0, 2.0, 3.0, 7.0), 2.0 * a);     // 4x mass and inertia
   EXPECT_DOUBLE_EQ(body_critical_dt(2.0, 0.5, 12.0, 28.0), 0.5 * a);   // 4x stiffness
 }
+
+// rotational stiffness about an arbitrary pivot from the per-disk sums equals the direct sum
+// over the springs: a rigid rotation theta about the pivot moves each contact point by
+// theta z x r (r from the pivot), stretching the normal spring by its n part and the shear
+// spring by its t = z x n part; plus the bonds' bending stiffness
+TEST(Dynamics, RotationalStiffnessAboutAPivot)
+{
+  const double pi = std::acos(-1.0);
+  struct Spring {
+    double kn, ks, ang, a, kb;
+  };
+  const Spring springs[] = {{3.0e9, 1.2e9, 0.3, 1.0e-3, 0.0},
+                            {2.0e9, 0.8e9, 2.1, 0.9e-3, 5.0e2},
+                            {4.0e9, 4.0e9, -1.4, 1.1e-3, 0.0},
+                            {1.0e9, 0.1e9, pi, 0.95e-3, 2.0e2}};
+  double k[ROCKDEM::K_NUM] = {0.0};
+  for (const auto &s : springs)
+    ROCKDEM::add_interaction_stiffness(k, s.kn, s.ks, std::cos(s.ang), std::sin(s.ang), s.a, s.kb);
+  double kt = 0.0, kr0 = 0.0;
+  for (const auto &s : springs) {
+    kt += std::max(s.kn, s.ks);
+    kr0 += s.kb + s.ks * s.a * s.a;
+  }
+  EXPECT_DOUBLE_EQ(k[ROCKDEM::K_T], kt);
+  EXPECT_DOUBLE_EQ(k[ROCKDEM::K_R], kr0);
+  EXPECT_DOUBLE_EQ(ROCKDEM::rotational_stiffness_about(k, 0.0, 0.0), kr0);
+  const double pivots[][2] = {{1.3e-3, 0.0}, {0.0, -2.0e-3}, {0.7e-3, 1.9e-3}, {-2.5e-3, -0.4e-3}};
+  for (const auto &d : pivots) {
+    double direct = 0.0;
+    for (const auto &s : springs) {
+      const double nx = std::cos(s.ang), ny = std::sin(s.ang);
+      const double rx = d[0] + s.a * nx, ry = d[1] + s.a * ny;
+      // z x r = (-ry, rx); normal stretch (z x r).n, shear stretch (z x r).(z x n) = r.n
+      const double dn = -ry * nx + rx * ny, ds = rx * nx + ry * ny;
+      direct += s.kn * dn * dn + s.ks * ds * ds + s.kb;
+    }
+    EXPECT_NEAR(ROCKDEM::rotational_stiffness_about(k, d[0], d[1]), direct, 1e-12 * direct);
+  }
+}
