@@ -42,6 +42,7 @@ def main():
                     "disks": disks, "clumps": cc["clumps"], "clumps_of_two_or_more": cc["clumps_multi"],
                     "free_disks": cc["free_disks"] if cc["free_disks"] is not None else disks,
                     "bonds": int(r["bonds"]), "porosity": r["porosity"],
+                    "vessel_porosity": r.get("vessel_porosity"),
                     "target_porosity": r["target_porosity"],
                     "isotropic_stress_MPa": r["isotropic_stress_Pa"] * 1e-6,
                     "target_stress_MPa": r["target_stress_Pa"] * 1e-6,

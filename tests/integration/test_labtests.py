@@ -26,11 +26,26 @@ def test_genesis_targets(specimen):
     assert abs(g["isotropic_stress_Pa"] / g["target_stress_Pa"] - 1) < 0.05
     assert g["disks"] > 200 and g["bonds"] > g["disks"]
     assert g["floaters"] >= 0      # counted and reported
+    # porosity in measurement circles clear of the walls (PFC's measure) and in the vessel,
+    # whose looser layer against the walls counts too (the target is checked below, on a
+    # specimen with an interior: this one is 32 Rmin wide)
+    assert g["vessel_porosity"] > g["porosity"] > 0.0
     log = (out / "genesis.log").read_text()
     m = re.search(r"rock/clump \(clump mode\): (\d+) disks.*?(\d+) free disks", log)
     assert m, "the clumped set stamps clumps"
     disks, free = int(m.group(1)), int(m.group(2))
     assert (disks - free) / disks >= 0.99, "clumped fraction reaches its target"
+
+
+def test_genesis_porosity_target(tmp_path):
+    """The demo's specimen (15 x 30 mm, about 1200 disks): the porosity in the measurement
+    circles is the target within 0.005; the vessel's is higher (wall layer)."""
+    g = runner.genesis("sulfaset-clumped", 0.015, 0.03, 1, tmp_path, quiet=True)
+    print(f"porosity: circles {g['porosity']:.4f}, vessel {g['vessel_porosity']:.4f}, "
+          f"target {g['target_porosity']}")
+    assert abs(g["porosity"] - g["target_porosity"]) <= 0.005
+    assert g["vessel_porosity"] > g["porosity"] + 0.005
+    assert abs(g["isotropic_stress_Pa"] / g["target_stress_Pa"] - 1) < 0.05
 
 
 def test_specimen_report(specimen):
