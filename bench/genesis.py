@@ -29,6 +29,8 @@ def main():
     ap.add_argument("--height", type=float, default=0.06)
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--sets", default="sulfaset-clumped,ldb-clumped")
+    ap.add_argument("--ranks-check", default="sulfaset-clumped",
+                    help="sets also made on 2 ranks: 1 vs 2 statistics ('' = none)")
     a = ap.parse_args()
     specimens = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -50,9 +52,30 @@ def main():
                     "ranks": a.np, "seconds": r["seconds"]}
             specimens.append(spec)
             print(json.dumps(spec))
+        # 1 vs 2 ranks: a dynamic packing is chaotic in round-off, so the acceptance is on the
+        # statistics (porosity within 0.002, coordination within 2 %, bonds within 1 %)
+        ranks = []
+        for pset in [p for p in a.ranks_check.split(",") if p]:
+            one = next((x for x in specimens if x["set"] == pset and x["ranks"] == 1), None)
+            if one is None:
+                continue
+            out = Path(tmp) / f"{pset}-2ranks"
+            r = runner.genesis(pset, a.width, a.height, 1, out, np_ranks=2)
+            chk = {"set": pset, "disks": [one["disks"], int(r["disks"])],
+                   "porosity": [one["porosity"], r["porosity"]],
+                   "coordination": [one["coordination"], r["coordination"]],
+                   "bonds": [one["bonds"], int(r["bonds"])], "seconds_2rank": r["seconds"]}
+            chk["porosity_diff"] = abs(chk["porosity"][1] - chk["porosity"][0])
+            chk["coordination_rel_diff"] = abs(chk["coordination"][1] / chk["coordination"][0] - 1)
+            chk["bonds_rel_diff"] = abs(chk["bonds"][1] / chk["bonds"][0] - 1)
+            chk["pass"] = (chk["porosity_diff"] < 0.002 and chk["coordination_rel_diff"] < 0.02
+                           and chk["bonds_rel_diff"] < 0.01)
+            ranks.append(chk)
+            print(json.dumps(chk))
     res = ROOT / "bench" / "results"
     res.mkdir(parents=True, exist_ok=True)
-    (res / "genesis.json").write_text(json.dumps({"specimens": specimens}, indent=2) + "\n")
+    (res / "genesis.json").write_text(json.dumps({"specimens": specimens, "ranks_1_vs_2": ranks},
+                                                 indent=2) + "\n")
 
 
 if __name__ == "__main__":

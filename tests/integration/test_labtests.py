@@ -37,15 +37,44 @@ def test_genesis_targets(specimen):
     assert (disks - free) / disks >= 0.99, "clumped fraction reaches its target"
 
 
-def test_genesis_porosity_target(tmp_path):
-    """The demo's specimen (15 x 30 mm, about 1200 disks): the porosity in the measurement
-    circles is the target within 0.005; the vessel's is higher (wall layer)."""
-    g = runner.genesis("sulfaset-clumped", 0.015, 0.03, 1, tmp_path, quiet=True)
-    print(f"porosity: circles {g['porosity']:.4f}, vessel {g['vessel_porosity']:.4f}, "
-          f"target {g['target_porosity']}")
-    assert abs(g["porosity"] - g["target_porosity"]) <= 0.005
-    assert g["vessel_porosity"] > g["porosity"] + 0.005
-    assert abs(g["isotropic_stress_Pa"] / g["target_stress_Pa"] - 1) < 0.05
+@pytest.fixture(scope="module")
+def demo_specimens(tmp_path_factory):
+    """The demo's specimen (15 x 30 mm, about 1200 disks, seed 1) made on 1 and on 2 ranks."""
+    out = {}
+    for n in (1, 2):
+        d = tmp_path_factory.mktemp(f"demo{n}")
+        out[n] = runner.genesis("sulfaset-clumped", 0.015, 0.03, 1, d, np_ranks=n, quiet=True)
+    return out
+
+
+def test_genesis_porosity_target(demo_specimens):
+    """The porosity in the measurement circles is the target within 0.005; the vessel's is
+    higher (wall layer)."""
+    for n, g in demo_specimens.items():
+        print(f"{n} rank(s): porosity: circles {g['porosity']:.4f}, vessel "
+              f"{g['vessel_porosity']:.4f}, target {g['target_porosity']}")
+        assert abs(g["porosity"] - g["target_porosity"]) <= 0.005
+        assert g["vessel_porosity"] > g["porosity"] + 0.005
+        assert abs(g["isotropic_stress_Pa"] / g["target_stress_Pa"] - 1) < 0.05
+
+
+def test_genesis_two_ranks_same_statistics(demo_specimens):
+    """A dynamic packing is chaotic in round-off, so 1 and 2 ranks give different specimens
+    with the same statistics: porosity within 0.002, coordination within 2 %, the same number
+    of disks, bonds within the seed-to-seed scatter."""
+    g1, g2 = demo_specimens[1], demo_specimens[2]
+    print(f"1 vs 2 ranks: porosity {g1['porosity']:.4f} {g2['porosity']:.4f} (vessel "
+          f"{g1['vessel_porosity']:.4f} {g2['vessel_porosity']:.4f}), coordination "
+          f"{g1['coordination']:.3f} {g2['coordination']:.3f}, bonds {g1['bonds']} {g2['bonds']}")
+    assert g2["disks"] == g1["disks"]
+    assert abs(g2["porosity"] - g1["porosity"]) < 0.002
+    assert abs(g2["vessel_porosity"] - g1["vessel_porosity"]) < 0.002
+    assert abs(g2["coordination"] / g1["coordination"] - 1) < 0.02
+    # the bond count of one specimen scatters by 0.95 % (sd) between seeds at this size (5 seeds,
+    # doc/results/calibration-sulfaset-clumped.json), and 2 ranks give another realization: a
+    # single 1 vs 2 comparison cannot resolve 1 % here. Held to 2 % (about 1.5 sd of a
+    # difference); the 1 % acceptance is measured at 30 x 60 mm (sd 0.5 %) by bench genesis.
+    assert abs(g2["bonds"] / g1["bonds"] - 1) < 0.02
 
 
 def test_specimen_report(specimen):
@@ -90,17 +119,6 @@ def test_genesis_is_deterministic(tmp_path, specimen):
     a = (out / "specimen.data").read_text().splitlines()[2:]
     b = (tmp_path / "specimen.data").read_text().splitlines()[2:]
     assert a == b, "same seed, parameters and rank count: identical data file"
-
-
-def test_genesis_two_ranks_same_statistics(tmp_path, specimen):
-    out, g1 = specimen
-    g2 = runner.genesis("sulfaset-clumped", W, H, 3, tmp_path, np_ranks=2, quiet=True)
-    print(f"1 vs 2 ranks: porosity {g1['porosity']:.4f} {g2['porosity']:.4f}, coordination "
-          f"{g1['coordination']:.3f} {g2['coordination']:.3f}, bonds {g1['bonds']} {g2['bonds']}")
-    assert g2["disks"] == g1["disks"]
-    assert abs(g2["porosity"] - g1["porosity"]) < 0.002
-    assert abs(g2["coordination"] / g1["coordination"] - 1) < 0.02
-    assert abs(g2["isotropic_stress_Pa"] / g2["target_stress_Pa"] - 1) < 0.05
 
 
 @pytest.fixture(scope="module")

@@ -1,0 +1,244 @@
+"""The nine findings of the reference's parametric study (targets.md) next to what the sweeps
+got: reads doc/results/parametric.json (tools/rockdem sweep --collect) and, for finding 9,
+doc/results/calibration-ldb-clumped.json; writes a Markdown page with the numbers and a
+verdict per finding, each by a rule stated on the page."""
+import json
+import math
+from pathlib import Path
+
+from . import ToolError, envelope
+
+# "unchanged" / "rises" are judged on the change of the mean from the first to the last
+# value of the sweep, relative to the first value, against these thresholds
+UNCHANGED = 0.25     # |change| below 25 % (the scatter of 3-10 seeds is 10-30 %)
+MARKED = 0.5         # a marked rise: at least +50 %
+
+
+def _m(study, q):
+    return [None if v is None else float(v) for v in study[q]["mean"]]
+
+
+def _sd(study, q):
+    return [None if v is None else float(v) for v in study[q]["sd"]]
+
+
+def _rel(a, b):
+    if a is None or b is None or a == 0:
+        return None
+    return (b - a) / abs(a)
+
+
+def _lat(study):
+    """Lateral strain magnitude at 80 % of peak (the decks write extension as negative)."""
+    return [None if v is None else abs(v) for v in _m(study, "lateral_strain_80")]
+
+
+def _fmt_series(study, q, fmt, absval=False):
+    ms, ss = _m(study, q), _sd(study, q)
+    out = []
+    for v, m, s in zip(study["values"], ms, ss):
+        if m is None:
+            out.append(f"{v}: -")
+        else:
+            m = abs(m) if absval else m
+            out.append(f"{v}: {m:{fmt}} ± {s:{fmt}}")
+    return "; ".join(out)
+
+
+def _pct(x):
+    return "n/a" if x is None else f"{100 * x:+.0f} %"
+
+
+def _verdict(ok):
+    return "reproduced" if ok else ("**not reproduced**" if ok is not None else "no data")
+
+
+def evaluate(par, ldb=None):
+    """List of findings: dicts with number, claim, got (text), verdict, rule."""
+    st = par.get("studies", {})
+    f = []
+
+    def study(name):
+        return st.get(name)
+
+    # 1 plain disks
+    s = study("plain_envelope")
+    if s:
+        r = _m(s, "ratio_t_c")[0]
+        peaks = {0.0: _m(s, "sigma_c_MPa")[0]}
+        for k in s:
+            if k.startswith("peak_biaxial-") and k.endswith("MPa_MPa"):
+                s3 = float(k[len("peak_biaxial-"):-len("MPa_MPa")])
+                peaks[s3] = s[k]["mean"][0]
+        got = f"sigma_t/sigma_c = {r:.3f} ± {_sd(s, 'ratio_t_c')[0]:.3f}"
+        ok = r is not None and 0.18 <= r <= 0.32
+        lin = None
+        if len(peaks) >= 3 and all(v is not None for v in peaks.values()):
+            s3 = sorted(peaks)
+            s1 = [peaks[k] for k in s3]
+            phis = [p for _, _, p in envelope.secant_friction_angles(s3, s1)]
+            mc = envelope.fit_mohr_coulomb(s3, s1, include_tension=False)
+            lin = abs(phis[0] - phis[-1]) < 5.0
+            got += (f"; peaks (sigma3: sigma1 MPa) " +
+                    ", ".join(f"{a:g}: {b:.0f}" for a, b in zip(s3, s1)) +
+                    f"; Mohr-Coulomb phi = {mc.phi_deg:.1f} deg, secant phi "
+                    + " -> ".join(f"{p:.1f}" for p in phis) + " deg")
+            ok = ok and lin and mc.phi_deg < 40.0
+        f.append({"n": 1, "claim": "Plain disks (ldb-parametric): sigma_t/sigma_c about 0.25 "
+                  "(accepted 0.18-0.32); linear envelope with a low friction angle (about 30 deg)",
+                  "got": got, "ok": ok,
+                  "rule": "ratio in [0.18, 0.32]; secant friction angles at low and high "
+                  "confinement within 5 deg (linear) and MC phi < 40 deg"})
+    # 2 friction
+    s = study("friction")
+    if s:
+        dl, dr = _rel(_lat(s)[0], _lat(s)[-1]), _rel(_m(s, "ratio_t_c")[0], _m(s, "ratio_t_c")[-1])
+        ok = None if dl is None or dr is None else (dl < 0 and abs(dr) < UNCHANGED)
+        f.append({"n": 2, "claim": "Contact friction 0 -> 0.9: lateral strain falls slightly, "
+                  "sigma_t/sigma_c unchanged",
+                  "got": f"lateral strain {_pct(dl)}, ratio {_pct(dr)} "
+                  f"(ratio {_fmt_series(s, 'ratio_t_c', '.3f')}; |lateral strain| "
+                  f"{_fmt_series(s, 'lateral_strain_80', '.2e', True)})",
+                  "ok": ok, "rule": f"lateral strain change < 0; |ratio change| < {UNCHANGED:.0%}"})
+    # 3 stiffness ratio
+    s = study("stiffness_ratio")
+    if s:
+        dl, dr = _rel(_lat(s)[0], _lat(s)[-1]), _rel(_m(s, "ratio_t_c")[0], _m(s, "ratio_t_c")[-1])
+        ok = None if dl is None or dr is None else (dl > MARKED and abs(dr) < UNCHANGED)
+        f.append({"n": 3, "claim": "Stiffness ratio kn/ks 1 -> 10: lateral strain rises markedly, "
+                  "sigma_t/sigma_c nearly unchanged",
+                  "got": f"lateral strain {_pct(dl)}, ratio {_pct(dr)} "
+                  f"(ratio {_fmt_series(s, 'ratio_t_c', '.3f')}; |lateral strain| "
+                  f"{_fmt_series(s, 'lateral_strain_80', '.2e', True)})",
+                  "ok": ok, "rule": f"lateral strain change > +{MARKED:.0%}; |ratio change| < "
+                  f"{UNCHANGED:.0%}"})
+    # 4 strength ratio
+    s = study("strength_ratio")
+    if s:
+        lat = _lat(s)
+        vals = [float(v) for v in s["values"]]
+        k10 = min(range(len(vals)), key=lambda i: abs(vals[i] - 10.0))
+        up, flat = _rel(lat[0], lat[k10]), _rel(lat[k10], lat[-1])
+        dr = _rel(_m(s, "ratio_t_c")[0], _m(s, "ratio_t_c")[-1])
+        ok = None if None in (up, flat, dr) else (up > 0 and abs(flat) < abs(up) and
+                                                  abs(dr) < UNCHANGED)
+        f.append({"n": 4, "claim": "Bond strength ratio tau_c/sigma_c 1 -> 30: lateral strain "
+                  "rises up to about 10, then flat; sigma_t/sigma_c unchanged",
+                  "got": f"lateral strain 1 -> {vals[k10]:g}: {_pct(up)}, {vals[k10]:g} -> "
+                  f"{vals[-1]:g}: {_pct(flat)}; ratio {_pct(dr)} (ratio "
+                  f"{_fmt_series(s, 'ratio_t_c', '.3f')})",
+                  "ok": ok, "rule": "rise to ~10 > 0 and larger than the change beyond; "
+                  f"|ratio change| < {UNCHANGED:.0%}"})
+    # 5 particle size
+    s = study("particle_size")
+    if s:
+        # values are Rmin ascending: smaller particles = first value
+        dr = _rel(_m(s, "ratio_t_c")[-1], _m(s, "ratio_t_c")[0])
+        dl = _rel(_lat(s)[-1], _lat(s)[0])
+        ok = None if dr is None or dl is None else (dr < 0 and dl < 0)
+        f.append({"n": 5, "claim": "Smaller particles lower sigma_t/sigma_c and the dilation",
+                  "got": f"from the largest to the smallest Rmin: ratio {_pct(dr)}, lateral strain "
+                  f"{_pct(dl)} (ratio {_fmt_series(s, 'ratio_t_c', '.3f')}; |lateral strain| "
+                  f"{_fmt_series(s, 'lateral_strain_80', '.2e', True)})",
+                  "ok": ok, "rule": "both fall from the largest to the smallest particles"})
+    # 6 clusters
+    s = study("cluster_size")
+    if s:
+        r = _m(s, "ratio_t_c")
+        dl = _rel(_lat(s)[0], _lat(s)[-1])
+        ok = None if r[-1] is None or dl is None else (dl > 0 and r[-1] < r[0] and
+                                                       0.08 <= r[-1] <= 0.17)
+        f.append({"n": 6, "claim": "Larger clusters raise the dilation and bring sigma_t/sigma_c "
+                  "down to about 0.10-0.15",
+                  "got": f"lateral strain {_pct(dl)}; ratio {_fmt_series(s, 'ratio_t_c', '.3f')}",
+                  "ok": ok, "rule": "lateral strain rises; ratio falls to [0.08, 0.17] at the "
+                  "largest cluster size"})
+    # 7 rotations fixed
+    s = study("rotation_fixed")
+    if s:
+        sc = _m(s, "sigma_c_MPa")
+        fac = None if None in sc else sc[-1] / sc[0]
+        ok = None if fac is None else fac >= 3.0
+        f.append({"n": 7, "claim": "Fixing all particle rotations raises the peak strength by "
+                  "about an order of magnitude",
+                  "got": f"sigma_c {_fmt_series(s, 'sigma_c_MPa', '.1f')} MPa: x "
+                  f"{'n/a' if fac is None else f'{fac:.1f}'}",
+                  "ok": ok, "rule": "sigma_c(fixed)/sigma_c(free) >= 3 (an order of "
+                  "magnitude within a factor 3)"})
+    # 8 clumps
+    s = study("clump_size")
+    if s:
+        sc, stt, r = _m(s, "sigma_c_MPa"), _m(s, "sigma_t_MPa"), _m(s, "ratio_t_c")
+        lat = _lat(s)
+        ok = None
+        got = f"ratio {_fmt_series(s, 'ratio_t_c', '.3f')}"
+        if None not in (sc[0], sc[-1], stt[0], stt[-1], lat[0], lat[-1]):
+            fc, ft, fl = sc[-1] / sc[0], stt[-1] / stt[0], lat[-1] / lat[0]
+            got += (f"; largest clumps vs plain disks: sigma_c x {fc:.1f}, sigma_t x {ft:.1f}, "
+                    f"lateral strain x {fl:.1f}")
+            ok = r[-1] <= 0.10 and fc > ft and fl > 1.0
+        f.append({"n": 8, "claim": "Larger clumps: dilation up about tenfold, sigma_t/sigma_c down "
+                  "to about 0.07 (headline: <= 0.10 at the largest size); sigma_c up > 20-fold, "
+                  "sigma_t only 2-3-fold",
+                  "got": got, "ok": ok,
+                  "rule": "ratio <= 0.10 at the largest clumps; sigma_c rises more than sigma_t; "
+                  "lateral strain rises (the factors are reported against 10, 20 and 2-3)"})
+    # 9 clumped envelope (calibration ensemble)
+    if ldb:
+        nl = ldb.get("envelope_pooled", {}).get("nonlinearity", {})
+        lo = ldb.get("phi_low_deg", {}).get("mean")
+        hi = ldb.get("phi_high_deg", {}).get("mean")
+        ok = bool(ldb.get("envelope_nonlinear")) and lo is not None and lo > 45.0
+        f.append({"n": 9, "claim": "With clumps the peak envelope is non-linear and the friction "
+                  "angle realistic (> 45 deg at low confinement)",
+                  "got": f"ldb-clumped ensemble ({ldb.get('seeds')} seeds, sigma3 "
+                  f"{', '.join(f'{v:g}' for v in nl.get('levels', []))} MPa): secant phi "
+                  f"{lo:.1f} deg at low and {hi:.1f} deg at high confinement, non-linear "
+                  f"{ldb.get('envelope_nonlinear')}",
+                  "ok": ok, "rule": "non-linear (secant phi falls by > 2 deg) and phi_low > 45 deg"})
+    for x in f:
+        x["verdict"] = _verdict(x["ok"])
+    return f
+
+
+def markdown(par, findings, sweep_seconds=None):
+    st = par.get("studies", {})
+    lines = ["# Parametric study: why clumps (targets.md findings 1-9)", "",
+             "Generated by `python3 -m rockdem_tools findings` from "
+             "`doc/results/parametric.json` (the sweeps of `inputs/sweeps/*.yaml`, run with "
+             "`tools/rockdem sweep`) and `doc/results/calibration-ldb-clumped.json`. Each point "
+             "is the mean ± sd over the seeds of one specimen per seed; the verdict follows the "
+             "rule in its row, fixed before the runs.", ""]
+    if st:
+        any_s = next(iter(st.values()))
+        lines += [f"Specimens {any_s['width_mm']:g} x {any_s['height_mm']:g} mm, compression "
+                  f"{any_s['platen_speed_m_s']:g} m/s, Brazilian {any_s['brazilian_speed_m_s']:g} "
+                  f"m/s (the reference's speeds; bench/results/quasistatic.json shows 0.2 m/s is "
+                  f"not quasi-static for sigma_c, see doc/results/README.md). Seeds per point: "
+                  + ", ".join(f"{k} {v['seeds']}" for k, v in st.items()) + "."]
+        if sweep_seconds:
+            lines[-1] += f" Run time of the whole study: {sweep_seconds / 60:.0f} min (2 runs side by side)."
+        lines.append("")
+    lines += ["| # | finding (reference) | this package | verdict | rule |", "|---|---|---|---|---|"]
+    for x in findings:
+        lines.append(f"| {x['n']} | {x['claim']} | {x['got']} | {x['verdict']} | {x['rule']} |")
+    lines.append("")
+    for name, s in st.items():
+        lines.append(f"![{name}]({name}.png)")
+    lines.append("")
+    return "\n".join(lines)
+
+
+def write(par_path, ldb_path, out_md, sweep_seconds=None):
+    par_path = Path(par_path)
+    if not par_path.exists():
+        raise ToolError(f"'{par_path}' not found (run tools/rockdem sweep ... --collect it)")
+    par = json.loads(par_path.read_text())
+    ldb = json.loads(Path(ldb_path).read_text()) if ldb_path and Path(ldb_path).exists() else None
+    fs = evaluate(par, ldb)
+    Path(out_md).write_text(markdown(par, fs, sweep_seconds))
+    return fs
+
+
+def _finite(x):
+    return x is not None and math.isfinite(x)
