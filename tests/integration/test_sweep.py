@@ -130,3 +130,30 @@ def test_sweep_killed_and_resumed(lmp, tmp_path):
     log = p.communicate(timeout=120)[0]
     assert p.returncode == 0 and "4 already finished, 0 to do" in log
     assert _snapshot(out) == after
+
+
+def test_findings_page_verdicts(tmp_path):
+    """The findings page judges each finding by its stated rule: synthetic results with every
+    trend of targets.md are all reproduced; breaking one trend flips exactly that verdict."""
+    import copy
+    from findings_data import PAR
+    from rockdem_tools import findings
+    fs = findings.evaluate(PAR)
+    assert [x["n"] for x in fs] == [1, 2, 3, 4, 5, 6, 7, 8]
+    assert all(x["verdict"] == "reproduced" for x in fs), [x for x in fs if not x["ok"]]
+    bad = copy.deepcopy(PAR)
+    bad["studies"]["plain_envelope"]["ratio_t_c"]["mean"] = [0.40]          # finding 1
+    bad["studies"]["stiffness_ratio"]["lateral_strain_80"]["mean"] = [-1e-4] * 4   # 3: flat
+    bad["studies"]["clump_size"]["ratio_t_c"]["mean"][-1] = 0.15           # 8: ratio too high
+    v = {x["n"]: x["verdict"] for x in findings.evaluate(bad)}
+    assert v == {1: "**not reproduced**", 2: "reproduced", 3: "**not reproduced**",
+                 4: "reproduced", 5: "reproduced", 6: "reproduced", 7: "reproduced",
+                 8: "**not reproduced**"}
+    par = tmp_path / "parametric.json"
+    par.write_text(json.dumps(PAR))
+    md = tmp_path / "parametric.md"
+    findings.write(par, None, md, sweep_seconds=3600)
+    text = md.read_text()
+    assert "| 8 |" in text and "60 min" in text
+    with pytest.raises(ToolError):
+        findings.write(tmp_path / "missing.json", None, md)

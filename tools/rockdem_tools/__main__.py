@@ -138,6 +138,15 @@ def _cmd_sweep(args):
     return 1 if errors else 0
 
 
+def _cmd_findings(args):
+    from . import findings
+    fs = findings.write(args.parametric, args.ldb, args.output, sweep_seconds=args.seconds)
+    for x in fs:
+        print(f"finding {x['n']}: {x['verdict']}: {x['got']}")
+    print(f"wrote {args.output}")
+    return 0
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="rockdem_tools",
                                 description="ROCKDEM tools: demo run, crack statistics, plots")
@@ -181,6 +190,14 @@ def build_parser():
                     "(e.g. doc/results/parametric.json)")
     sw.add_argument("-v", "--verbose", action="store_true", help="progress of each LAMMPS run")
     sw.set_defaults(func=_cmd_sweep)
+
+    fd = sub.add_parser("findings", help="the parametric study's findings page from parametric.json")
+    fd.add_argument("--parametric", default="doc/results/parametric.json")
+    fd.add_argument("--ldb", default="doc/results/calibration-ldb-clumped.json",
+                    help="ldb-clumped calibration summary (finding 9)")
+    fd.add_argument("-o", "--output", default="doc/results/parametric.md")
+    fd.add_argument("--seconds", type=float, help="wall time of the whole study, s")
+    fd.set_defaults(func=_cmd_findings)
 
     d = sub.add_parser("plate", help="run the bonded-plate fracture example and write a report")
     d.add_argument("--outdir", default="results/demo",
