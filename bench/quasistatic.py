@@ -2,7 +2,9 @@
 """bench quasistatic: the uniaxial test of one sulfaset-clumped specimen at several platen
 speeds; sigma_c and E against speed, and the fastest speed whose halving changes sigma_c and E
 by less than 1 %. Writes bench/results/quasistatic.json (speeds_m_s, sigma_c_MPa, E_GPa,
-chosen_m_s). Options: --set, --width, --height, --speeds (comma-separated, m/s)."""
+chosen_m_s), the Brazilian sigma_t at --braz-speeds, and the run time against error Pareto
+bench/results/pareto-platen_speed.json + .png (error: relative change of sigma_c, E, sigma_t
+from the slowest run). Options: --set, --width, --height, --speeds (comma-separated, m/s)."""
 import argparse
 import json
 import sys
@@ -19,7 +21,9 @@ def main():
     ap.add_argument("--set", default="sulfaset-clumped")
     ap.add_argument("--width", type=float, default=0.015)
     ap.add_argument("--height", type=float, default=0.03)
-    ap.add_argument("--speeds", default="0.8,0.4,0.2,0.1,0.05")
+    ap.add_argument("--speeds", default="0.8,0.4,0.2,0.1,0.05,0.025,0.0125,0.00625")
+    ap.add_argument("--braz-speeds", default="0.2,0.1,0.05,0.025,0.0125")
+    ap.add_argument("--default", type=float, default=0.2, help="the decks' default speed")
     ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
     speeds = [float(s) for s in a.speeds.split(",")]
@@ -38,6 +42,18 @@ def main():
             rows.append({"speed": v, "sigma_c": t["derived"]["peak_MPa"],
                          "E": t["derived"]["E_GPa"], "seconds": r["seconds"]})
             print(json.dumps(rows[-1]), flush=True)
+        braz = []
+        for v in [float(x) for x in a.braz_speeds.split(",") if x]:
+            d = Path(tmp) / f"b{v}"
+            d.mkdir()
+            rigid = spec_dir / "clumps.rigid"
+            if rigid.exists():
+                (d / "clumps.rigid").write_bytes(rigid.read_bytes())
+            r = runner.brazilian(a.set, spec_dir / "specimen.restart", v, d)
+            t = report.load_test("brazilian", d / "timeseries.txt", log=d / "log.lammps")
+            braz.append({"speed": v, "sigma_t": t["derived"]["sigma_t_MPa"], "seconds": r["seconds"]})
+            print(json.dumps(braz[-1]), flush=True)
+    braz.sort(key=lambda r: -r["speed"])
     rows.sort(key=lambda r: -r["speed"])
     chosen = None
     for k in range(len(rows) - 1):
@@ -55,11 +71,52 @@ def main():
            "E_GPa": [r["E"] for r in rows], "seconds": [r["seconds"] for r in rows],
            "halving_change_sigma_c": [r.get("halving_change_sigma_c") for r in rows],
            "halving_change_E": [r.get("halving_change_E") for r in rows],
-           "chosen_m_s": chosen, "criterion": "halving the speed changes sigma_c and E by < 1 %"}
+           "chosen_m_s": chosen, "criterion": "halving the speed changes sigma_c and E by < 1 %",
+           "brazilian_speeds_m_s": [r["speed"] for r in braz],
+           "sigma_t_MPa": [r["sigma_t"] for r in braz],
+           "brazilian_seconds": [r["seconds"] for r in braz]}
     res = ROOT / "bench" / "results"
     res.mkdir(parents=True, exist_ok=True)
     (res / "quasistatic.json").write_text(json.dumps(out, indent=2) + "\n")
     print(json.dumps(out, indent=2))
+    pareto(out, a.default, res)
+
+
+def pareto(q, default, res):
+    """Run time against error: each speed's wall time and the relative change of sigma_c, E
+    (and sigma_t for the Brazilian speeds) from the slowest run."""
+    sc0, E0 = q["sigma_c_MPa"][-1], q["E_GPa"][-1]
+    err = [max(abs(s / sc0 - 1), abs(e / E0 - 1)) for s, e in zip(q["sigma_c_MPa"], q["E_GPa"])]
+    out = {"parameter": "platen_speed_m_s", "values": q["speeds_m_s"], "wall_s": q["seconds"],
+           "error": err, "error_definition": "max(|sigma_c/sigma_c(slowest) - 1|, "
+           "|E/E(slowest) - 1|), uniaxial test", "default": default,
+           "chosen_quasistatic": q["chosen_m_s"], "set": q["set"],
+           "width_mm": q["width_mm"], "height_mm": q["height_mm"]}
+    if q.get("sigma_t_MPa"):
+        st0 = q["sigma_t_MPa"][-1]
+        out["brazilian"] = {"values": q["brazilian_speeds_m_s"], "wall_s": q["brazilian_seconds"],
+                            "error": [abs(s / st0 - 1) for s in q["sigma_t_MPa"]]}
+    (res / "pareto-platen_speed.json").write_text(json.dumps(out, indent=2) + "\n")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    ax.loglog(out["wall_s"], [max(e, 1e-4) for e in err], "o-", label="UCS: sigma_c, E")
+    for v, w, e in zip(out["values"], out["wall_s"], err):
+        ax.annotate(f"{v:g}", (w, max(e, 1e-4)), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        if abs(v - default) < 1e-12:
+            ax.plot([w], [max(e, 1e-4)], "r*", ms=14, label=f"deck default {default:g} m/s")
+    if "brazilian" in out:
+        b = out["brazilian"]
+        ax.loglog(b["wall_s"], [max(e, 1e-4) for e in b["error"]], "s--", label="Brazilian: sigma_t")
+    ax.axhline(0.01, color="gray", lw=0.8, ls=":")
+    ax.set_xlabel("wall time of one test (s, this machine)")
+    ax.set_ylabel("relative error vs slowest run")
+    ax.set_title(f"platen speed (m/s): {q['set']} {q['width_mm']:g} x {q['height_mm']:g} mm")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(res / "pareto-platen_speed.png", dpi=110)
+    plt.close(fig)
 
 
 if __name__ == "__main__":
