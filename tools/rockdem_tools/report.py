@@ -44,6 +44,17 @@ TARGETS = {
                        "phi_deg": ("abs", 3.0, "reference")},
         "notes": "lab nu 0.31 is an estimate; lab triaxial data at sigma3 = 0, 2, 3 MPa",
     },
+    # sulfaset-clumped recalibrated to the laboratory values (issue 6, second half)
+    "sulfaset-recal": {
+        "lab": {"sigma_c_MPa": 11.6, "sigma_c_MPa_sd": 1.0, "sigma_t_MPa": 2.6,
+                "sigma_t_MPa_sd": 0.3, "E_GPa": 2.5, "E_GPa_sd": 0.5, "nu": 0.31,
+                "c_MPa": 2.95, "phi_deg": 35.1, "m_b": 5.07},
+        "reference": {},
+        "acceptance": {"sigma_c_MPa": ("abs", 1.0, "lab"),
+                       "sigma_t_MPa": ("abs", 0.3, "lab"),
+                       "E_GPa": ("abs", 0.5, "lab")},
+        "notes": "ensemble means against the laboratory mean +- sd of targets.md",
+    },
     "ldb-clumped": {
         "lab": {"sigma_c_MPa": 200.0, "sigma_t_MPa": 9.5, "phi_deg": 50.0,
                 "sigma_t_over_sigma_c": 0.05},
@@ -329,7 +340,7 @@ def summarize(tests, meta=None, set_name=None, include_tension=False):
         cmp_ = {}
         for key, (kind, tol, against) in tg["acceptance"].items():
             val = (s.get(key) or {}).get("mean")
-            target = tg["reference"].get(key) if against == "reference" else None
+            target = tg[against].get(key) if against else None
             cmp_[key] = {"model": val, "target": target, "kind": kind, "tolerance": tol,
                          "against": against, "pass": _check(kind, tol, target, val)}
         s["acceptance"] = cmp_
