@@ -23,7 +23,7 @@ def main():
     ap.add_argument("--height", type=float, default=0.03)
     ap.add_argument("--speeds", default="0.8,0.4,0.2,0.1,0.05,0.025,0.0125,0.00625")
     ap.add_argument("--braz-speeds", default="0.2,0.1,0.05,0.025,0.0125")
-    ap.add_argument("--default", type=float, default=0.2, help="the decks' default speed")
+    ap.add_argument("--default", type=float, default=0.025, help="the decks' default speed")
     ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
     speeds = [float(s) for s in a.speeds.split(",")]
@@ -72,6 +72,7 @@ def main():
            "halving_change_sigma_c": [r.get("halving_change_sigma_c") for r in rows],
            "halving_change_E": [r.get("halving_change_E") for r in rows],
            "chosen_m_s": chosen, "criterion": "halving the speed changes sigma_c and E by < 1 %",
+           "slow_scatter": slow_scatter(rows, chosen),
            "brazilian_speeds_m_s": [r["speed"] for r in braz],
            "sigma_t_MPa": [r["sigma_t"] for r in braz],
            "brazilian_seconds": [r["seconds"] for r in braz]}
@@ -80,6 +81,23 @@ def main():
     (res / "quasistatic.json").write_text(json.dumps(out, indent=2) + "\n")
     print(json.dumps(out, indent=2))
     pareto(out, a.default, res)
+
+
+def slow_scatter(rows, chosen):
+    """sigma_c of one specimen at and below twice the chosen speed: a failing specimen is
+    chaotic in round-off, so below some speed sigma_c scatters without trend; its relative sd
+    bounds what a single-specimen halving test can resolve."""
+    if chosen is None:
+        return None
+    sc = [r["sigma_c"] for r in rows if r["speed"] <= 2 * chosen + 1e-12]
+    if len(sc) < 2:
+        return None
+    m = sum(sc) / len(sc)
+    sd = (sum((x - m) ** 2 for x in sc) / (len(sc) - 1)) ** 0.5
+    return {"speeds_m_s": [r["speed"] for r in rows if r["speed"] <= 2 * chosen + 1e-12],
+            "sigma_c_MPa": sc, "mean": m, "sd_rel": sd / m,
+            "later_halvings_sigma_c": [r.get("halving_change_sigma_c") for r in rows
+                                       if r["speed"] < chosen - 1e-12]}
 
 
 def pareto(q, default, res):
