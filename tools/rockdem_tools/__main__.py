@@ -174,7 +174,8 @@ def build_parser():
     cal.add_argument("--width", type=float, default=0.015, help="specimen width, m")
     cal.add_argument("--height", type=float, default=0.03, help="specimen height, m")
     cal.add_argument("--sigma3", default="0,2,3", help="confining stresses, MPa")
-    cal.add_argument("--speed", type=float, default=0.2, help="total platen speed, m/s")
+    cal.add_argument("--speed", type=float, default=0.025,
+                     help="total platen speed, m/s (0.025: quasi-static, bench quasistatic)")
     cal.add_argument("--braz-speed", type=float, default=0.05, help="Brazilian speed, m/s")
     cal.add_argument("--jobs", type=int, default=2, help="runs side by side")
     cal.add_argument("-o", "--outdir", required=True, help="output folder")

@@ -11,7 +11,7 @@ from . import report, runner
 ROOT = runner.ROOT
 
 
-def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.2,
+def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.025,
               braz_speed=0.05, jobs=2, json_name=None, title=None, command=None):
     """Run the ensemble and write <out>/report.md and the summary JSON; returns the summary."""
     runner.read_parameters(pset)    # fails early with a clear message for an unknown set

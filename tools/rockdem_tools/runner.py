@@ -107,7 +107,7 @@ def brazilian(pset, spec, speed, out, **kw):
                     out, label=f"Brazilian {Path(out).name}", **kw)
 
 
-def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.2,
+def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.025,
                        braz_speed=0.05, jobs=1, quiet=False):
     """Genesis, then every compression test and the Brazilian on that specimen.
     Returns {'genesis': {...}, 'tests': [{'kind', 'sigma3', 'dir', 'results'}...]}."""
