@@ -1,4 +1,4 @@
-"""Command line: python3 -m rockdem_tools {demo,cracks,plot-cracks,derive,report} ..."""
+"""Command line: python3 -m rockdem_tools {demo,cracks,plot-cracks,derive,report,beam} ..."""
 import argparse
 import json
 import sys
@@ -119,6 +119,23 @@ def _cmd_calibrate(args):
     return 0
 
 
+def _cmd_beam(args):
+    from . import beam
+    seconds = None
+    if args.run:
+        r = beam.run(args.dir, pset=args.set, L=args.L, h=args.h, seed=args.seed, dsig=args.dsig,
+                     np_ranks=args.np, spec=args.spec)
+        seconds = r["seconds"]
+    s = beam.report(args.dir, args.outdir, set_name=args.set if args.run else None,
+                    seconds=seconds)
+    keys = ("peak_notch_stress_MPa", "dilation_onset_MPa", "load_ratio_mean",
+            "load_ratio_max_rel_dev", "tension_cracks_pre_peak", "shear_cracks_pre_peak",
+            "tension_cracks_post_peak", "shear_cracks_post_peak", "disks", "seconds")
+    print(json.dumps({k: s.get(k) for k in keys}, indent=2))
+    print(f"wrote {args.outdir or args.dir}/beam.md, beam.json and PNGs")
+    return 0
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="rockdem_tools",
                                 description="ROCKDEM tools: demo run, crack statistics, plots")
@@ -196,6 +213,20 @@ def build_parser():
     r.add_argument("-o", "--outdir", required=True, help="output folder")
     r.add_argument("--json-name", default="summary.json", help="summary file name")
     r.set_defaults(func=_cmd_report)
+
+    bm = sub.add_parser("beam", help="axially compressed beam: analyse a run of inputs/beam.lmp "
+                        "(report, JSON, PNGs); with --run, run genesis and the deck first")
+    bm.add_argument("dir", help="run folder (beam.txt, cracks.txt, dump.particles, log.lammps)")
+    bm.add_argument("-o", "--outdir", default=None, help="report folder (default: dir)")
+    bm.add_argument("--run", action="store_true", help="run the beam deck into dir first")
+    bm.add_argument("--set", default="sulfaset-clumped", help="parameter set (with --run)")
+    bm.add_argument("--L", type=float, default=0.1, help="beam length, m (0.1)")
+    bm.add_argument("--h", type=float, default=0.022, help="beam height, m (0.022)")
+    bm.add_argument("--seed", type=int, default=1, help="genesis and bond seed (1)")
+    bm.add_argument("--dsig", type=float, default=1e4, help="load step, Pa per 100 steps (1e4)")
+    bm.add_argument("--np", type=int, default=1, help="MPI ranks (1)")
+    bm.add_argument("--spec", default=None, help="genesis folder to reuse (default: make one)")
+    bm.set_defaults(func=_cmd_beam)
     return p
 
 
