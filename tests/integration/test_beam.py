@@ -81,6 +81,21 @@ def test_built_geometry(run1):
     assert abs(gxb - xc) < 4 * RMIN and gyb - y0 < 3 * RMIN
 
 
+def test_wide_notch_releases_clumps(specimen, tmp_path):
+    """A notch wider than a grain cuts clumps: their other members become free disks."""
+    res = run_beam(specimen, tmp_path, notch_w=3e-3, maxsteps=1000, chunk=1000, dumpevery=0)
+    g = beam.read_geometry(tmp_path / "geometry.txt")
+    assert g["notch_deleted"] >= 4 and g["clump_disks_released"] >= 1
+    assert res["stop"] == "maxsteps"
+    import rockdem_tools.io as rio
+    a = rio.read_dump(tmp_path / "final.dump")[-1].atoms
+    inside = (np.abs(a["x"] - g["xc"]) < 1.5e-3 - 1e-5) & (a["y"] > g["y1"] - NOTCH_H + 1e-5) & \
+        (a["type"] <= 2)
+    assert not inside.any()
+    mols, counts = np.unique(a["mol"][a["type"] == 1], return_counts=True)
+    assert counts.max() > 1      # the grains away from the notch are still clumps
+
+
 def _check_run(out, res):
     assert res["stop"] in ("force_drop", "stalled", "stress"), res["stop"]
     for f in ("beam.txt", "cracks.txt", "dump.particles", "final.dump", "geometry.txt",
@@ -161,4 +176,4 @@ def test_dilation_onset_and_ratio_stats_on_synthetic_series():
            "step": np.arange(s.size) * 100.0}
     st = beam.load_ratio_stats(ser, 3.0)
     assert st["max_rel_dev"] == pytest.approx(0.01, rel=1e-3)
-    assert st["from_step"] == 1100    # first sample at >= 5 % of the peak force (0.5)
+    assert st["from_step"] == 1000    # first sample at >= 5 % of the peak force (s = 0.5)

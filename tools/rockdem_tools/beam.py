@@ -18,6 +18,7 @@ CIRCLE_NAMES = ("below notch", "left of notch", "right of notch", "centre", "bot
 RATIO_FROM = 0.05      # the ratio is judged once the required vertical force >= 5 % of its peak
 ONSET_FIT = (0.1, 0.4)  # dilation fitted as linear in the notch stress over 10-40 % of the peak
 ONSET_RUN = 5          # onset: first of ONSET_RUN consecutive samples off the line
+ONSET_REL = 0.05       # ... by more than 5 % of the line's value (or 4 rms residuals)
 
 
 def run(folder, pset="sulfaset-clumped", L=0.1, h=0.022, seed=1, dsig=1e4, np_ranks=1,
@@ -87,12 +88,12 @@ def load_ratio_stats(ser, R, kp=None, start=RATIO_FROM):
             "samples": int(r.size)}
 
 
-def dilation_onset(stress, dilation, peak=None, fit=ONSET_FIT, run=ONSET_RUN):
+def dilation_onset(stress, dilation, peak=None, fit=ONSET_FIT, run=ONSET_RUN, rel=ONSET_REL):
     """Notch stress at the onset of dilation: the dilation (top minus bottom deflection) is
     fitted as a straight line in the notch stress over fit[0]..fit[1] x peak; the onset is the
     first sample above fit[1] x peak that starts `run` consecutive samples lying further from
-    the line than max(4 x the rms residual of the fit, 2 % of the dilation range up to the
-    peak). Returns (onset or None, details)."""
+    the line than max(4 x the rms residual of the fit, `rel` x the line's own value there: a
+    departure of 5 % from the linear trend by default). Returns (onset or None, details)."""
     s = np.asarray(stress, float)
     d = np.asarray(dilation, float)
     kp = int(np.nanargmax(s)) if peak is None else int(peak)
@@ -103,14 +104,15 @@ def dilation_onset(stress, dilation, peak=None, fit=ONSET_FIT, run=ONSET_RUN):
         return None, {"reason": "fewer than 3 samples in the fit window"}
     a, b = np.polyfit(s[sel], d[sel], 1)
     res = d - (a * s + b)
-    tol = max(4.0 * float(np.sqrt(np.mean(res[sel] ** 2))), 0.02 * float(np.ptp(d)))
+    rms = float(np.sqrt(np.mean(res[sel] ** 2)))
+    tol = np.maximum(4.0 * rms, rel * np.abs(a * s + b))
     off = np.abs(res) > tol
     start = int(np.nonzero(s > fit[1] * pk)[0][0]) if np.any(s > fit[1] * pk) else s.size
     for k in range(start, s.size - run + 1):
         if off[k:k + run].all():
-            return float(s[k]), {"slope_mm_per_MPa": float(a), "tolerance_mm": tol,
-                                 "index": k}
-    return None, {"slope_mm_per_MPa": float(a), "tolerance_mm": tol,
+            return float(s[k]), {"slope_mm_per_MPa": float(a), "rms_fit_mm": rms,
+                                 "rel": rel, "index": k}
+    return None, {"slope_mm_per_MPa": float(a), "rms_fit_mm": rms, "rel": rel,
                   "reason": "no departure from the line before the peak"}
 
 
@@ -247,14 +249,26 @@ def _plots(folder, figdir, summary, data, envelope=None):
     fig.savefig(figs["notch_stress_deflection"])
     plt.close(fig)
 
-    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
-    ax.plot(ser["notch_stress_MPa"][:kp + 1], 1e3 * ser["dilation_mm"][:kp + 1], lw=0.8)
+    fig, axs = plt.subplots(1, 2, figsize=(12, 4.5), dpi=120)
+    sn, dl = ser["notch_stress_MPa"][:kp + 1], 1e3 * ser["dilation_mm"][:kp + 1]
     on = summary["dilation_onset_MPa"]
-    if on is not None:
-        ax.axvline(on, color="r", ls="--", label=f"onset {on:.2f} MPa")
-        ax.legend()
-    ax.set_xlabel("notch stress (MPa)")
-    ax.set_ylabel("dilation: top - bottom deflection ($\\mu$m)")
+    fitd = summary["dilation_onset_fit"]
+    for ax, zoom in zip(axs, (False, True)):
+        ax.plot(sn, dl, lw=0.8, label="to peak")
+        if "slope_mm_per_MPa" in fitd and zoom:
+            sel = (sn >= ONSET_FIT[0] * sn[-1]) & (sn <= ONSET_FIT[1] * sn[-1])
+            a, b = np.polyfit(sn[sel], dl[sel], 1)
+            ax.plot(sn, a * sn + b, "k:", lw=0.8, label="linear fit 10-40 % of peak")
+            keep = sn <= (on if on is not None else sn[-1])
+            lo, hi = float(np.min(dl[keep])), float(np.max(dl[keep]))
+            pad = 0.5 * (hi - lo) + 1e-3
+            ax.set_ylim(lo - pad, hi + pad)
+        if on is not None:
+            ax.axvline(on, color="r", ls="--", label=f"onset {on:.2f} MPa")
+        ax.set_xlabel("notch stress (MPa)")
+        ax.set_ylabel("dilation: top - bottom deflection ($\\mu$m)")
+        ax.set_title("zoom on the pre-onset range" if zoom else "to the peak")
+        ax.legend(fontsize=8)
     fig.tight_layout()
     figs["dilation"] = os.path.join(figdir, "dilation.png")
     fig.savefig(figs["dilation"])
