@@ -223,7 +223,7 @@ def build_parser():
     bm.add_argument("--L", type=float, default=0.1, help="beam length, m (0.1)")
     bm.add_argument("--h", type=float, default=0.022, help="beam height, m (0.022)")
     bm.add_argument("--seed", type=int, default=1, help="genesis and bond seed (1)")
-    bm.add_argument("--dsig", type=float, default=1e4, help="load step, Pa per 100 steps (1e4)")
+    bm.add_argument("--dsig", type=float, default=5e3, help="load step, Pa per 100 steps (5e3)")
     bm.add_argument("--np", type=int, default=1, help="MPI ranks (1)")
     bm.add_argument("--spec", default=None, help="genesis folder to reuse (default: make one)")
     bm.set_defaults(func=_cmd_beam)

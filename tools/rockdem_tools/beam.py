@@ -21,7 +21,7 @@ ONSET_RUN = 5          # onset: first of ONSET_RUN consecutive samples off the l
 ONSET_REL = 0.05       # ... by more than 5 % of the line's value (or 4 rms residuals)
 
 
-def run(folder, pset="sulfaset-clumped", L=0.1, h=0.022, seed=1, dsig=1e4, np_ranks=1,
+def run(folder, pset="sulfaset-clumped", L=0.1, h=0.022, seed=1, dsig=5e3, np_ranks=1,
         spec=None, quiet=False, **extra):
     """Run inputs/beam.lmp into folder (genesis of an L x h specimen there first, unless spec
     names a genesis folder); returns the RESULT values and the wall time ('seconds')."""
