@@ -16,9 +16,11 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -41,12 +43,29 @@ PairRockContact::PairRockContact(LAMMPS *lmp) :
   single_extra = 2;
   writedata = 1;
   no_virial_fdotr_compute = 1;
+  // compute pair rock/contact: 1 = energy dissipated by friction slip so far (this rank's share)
+  nextra = 1;
+  pvector = new double[nextra];
+  pvector[0] = 0.0;
+
+  // The contact-history fix is named after the pair instance, a counter that `clear` does not
+  // reset: a deck that clears and reads a restart in the same process (rock/checkpoint resume)
+  // would get NEIGH_HISTORY_HH1, miss the restart's NEIGH_HISTORY_HH0 and lose every shear
+  // spring. Use instance 0 whenever no other granular pair holds it.
+  if (instance_me != 0 && !modify->get_fix_by_id("NEIGH_HISTORY_HH_DUMMY0") &&
+      !modify->get_fix_by_id("NEIGH_HISTORY_HH0")) {
+    // the placeholder was just added last, so replacing it keeps its place in the fix list
+    modify->delete_fix("NEIGH_HISTORY_HH_DUMMY" + std::to_string(instance_me));
+    instance_me = 0;
+    fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix("NEIGH_HISTORY_HH_DUMMY0 all DUMMY"));
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
 PairRockContact::~PairRockContact()
 {
+  delete[] pvector;
   memory->destroy(ball_emod);
   memory->destroy(ball_ratio);
   memory->destroy(ball_mu);
@@ -235,7 +254,10 @@ void PairRockContact::compute(int eflag, int vflag)
         dus = ((v[j][0] - v[i][0]) * tx + (v[j][1] - v[i][1]) * ty - omega[i][2] * ai -
                omega[j][2] * aj) *
             dt;
-      ROCKDEM::contact_shear_update(c, fn, dus, fs);
+      const double ftrial = fs - c.ks * dus;
+      if (ROCKDEM::contact_shear_update(c, fn, dus, fs))
+        pvector[0] += (newton_pair || j < nlocal ? 1.0 : 0.5) *
+            ROCKDEM::contact_slip_dissipation(c, ftrial, fs);
       shear[jj] = -sgn * fs;
 
       const double fjx = fn * nx + fs * tx, fjy = fn * ny + fs * ty;

@@ -18,6 +18,7 @@
 #include "fix_rock_wall.h"
 #include "pair_rock_contact.h"
 #include "rock_bonds.h"
+#include "rock_checkpoint.h"
 #include "rock_clump.h"
 
 using namespace LAMMPS_NS;
@@ -62,6 +63,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &make_fix<FixRockBondHistory>, true);
   add(reg, lmp, handle, "command", "rock/bonds", "ROCKDEM bond installation by surface gap",
       (void *) &make_command<RockBonds>, false);
+  add(reg, lmp, handle, "command", "rock/checkpoint", "ROCKDEM checkpoint and resume",
+      (void *) &make_command<RockCheckpoint>, false);
   add(reg, lmp, handle, "fix", "rock/crack", "ROCKDEM crack log",
       (void *) &make_fix<FixRockCrack>, true);
   add(reg, lmp, handle, "fix", "rock/damping", "ROCKDEM local damping",

@@ -137,6 +137,32 @@ TEST(ContactShear, ClampPositiveAndNegative)
   EXPECT_DOUBLE_EQ(fs, -fmax);
 }
 
+TEST(ContactSlipDissipation, LimitForceTimesPlasticSlip)
+{
+  const ContactLaw c = law();    // ks 1e9, mu 0.5
+  const std::vector<double> fns = {1000.0, 1000.0, 1000.0, 400.0, 900.0};
+  const std::vector<double> dus = {1e-8, -8e-7, -1e-7, 2e-6, 3e-7};
+  double fs = 0.0, total = 0.0;
+  for (size_t k = 0; k < dus.size(); k++) {
+    const double ftrial = fs - c.ks * dus[k];
+    const bool slip = contact_shear_update(c, fns[k], dus[k], fs);
+    const double d = contact_slip_dissipation(c, ftrial, fs);
+    if (!slip) {
+      EXPECT_EQ(d, 0.0);
+      continue;
+    }
+    EXPECT_GT(d, 0.0);
+    // |limit| x plastic slip
+    EXPECT_NEAR(d, 0.5 * fns[k] * std::fabs(ftrial - fs) / c.ks, 1e-12);
+    EXPECT_LT(d, 0.5 * (ftrial * ftrial - fs * fs) / c.ks);    // below the trial-state excess
+    total += d;
+  }
+  EXPECT_GT(total, 0.0);
+  ContactLaw c0 = c;
+  c0.ks = 0.0;
+  EXPECT_EQ(contact_slip_dissipation(c0, 5.0, 1.0), 0.0);    // no shear spring
+}
+
 TEST(ContactShear, ExactlyAtLimitIsNotSlip)
 {
   ContactLaw c;

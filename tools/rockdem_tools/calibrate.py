@@ -12,8 +12,10 @@ ROOT = runner.ROOT
 
 
 def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.2,
-              braz_speed=0.05, jobs=2, json_name=None, title=None, command=None):
-    """Run the ensemble and write <out>/report.md and the summary JSON; returns the summary."""
+              braz_speed=0.05, jobs=2, json_name=None, title=None, command=None, resume=False):
+    """Run the ensemble and write <out>/report.md and the summary JSON; returns the summary.
+    resume=True keeps what a killed call with the same arguments had finished and resumes its
+    tests from their checkpoints (runner.run_specimen_tests); False starts afresh."""
     runner.read_parameters(pset)    # fails early with a clear message for an unknown set
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -27,7 +29,7 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
         print(f"[{pset}] seed {seed}: genesis and {len(sigma3s) + 1} tests", flush=True)
         return runner.run_specimen_tests(pset, seed, width, height, out / f"seed{seed}",
                                          sigma3s=sigma3s, speed=speed, braz_speed=braz_speed,
-                                         jobs=inner)
+                                         jobs=inner, resume=resume)
 
     with ThreadPoolExecutor(max_workers=max(1, outer)) as ex:
         runs = list(ex.map(one, seeds))

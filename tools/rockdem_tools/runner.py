@@ -1,7 +1,14 @@
 """Run the ROCKDEM decks (genesis, compression, Brazilian) as LAMMPS subprocesses, with
 visible progress, and collect the 'GENESIS key value' / 'RESULT key value' lines they print.
 
+Checkpoint and resume: the compression and Brazilian decks checkpoint every `checkpoint` steps
+(inputs/checkpoint.lmp) and resume by themselves when run again with the same variables in the
+same folder; run_deck keeps the log of the interrupted run (log.lammps.1, .2, ...).
+run_specimen_tests(resume=True) also keeps what a killed call had finished: the specimen
+(genesis.json) and each finished test (result.json), when their arguments are the same.
+
 The environment comes from `tools/rockdem env` (ROCKDEM_LMP, LAMMPS_PLUGIN_PATH, ...)."""
+import json
 import os
 import re
 import subprocess
@@ -51,6 +58,13 @@ def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=
     Prints a progress line (step, elapsed, last thermo values) every progress_every seconds."""
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
+    log = workdir / log_name
+    if (workdir / "checkpoint.vars").exists() and log.exists():
+        # the deck will resume: keep the interrupted run's log
+        k = 1
+        while log.with_name(f"{log.name}.{k}").exists():
+            k += 1
+        log.rename(log.with_name(f"{log.name}.{k}"))
     cmd = [lmp_binary(), "-in", str(INPUTS / deck), "-log", str(workdir / log_name)]
     for k, v in variables.items():
         cmd += ["-var", k, str(v)]
@@ -78,7 +92,8 @@ def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=
             print(f"  [{label}] {time.time() - t0:6.0f} s  step {line.split()[0]}", flush=True)
     rc = proc.wait()
     if rc != 0:
-        err = [l for l in tail if "ERROR" in l]
+        # LAMMPS's own "ERROR: ..." / "ERROR on proc N: ..." line, not Open MPI's ORTE_ERROR_LOG
+        err = [l for l in tail if re.search(r"\bERROR( on proc \d+)?:", l)]
         raise RunError(f"{label}: LAMMPS failed (exit {rc}): "
                        f"{err[-1].strip() if err else ''.join(tail[-5:])}")
     results["seconds"] = time.time() - t0
@@ -95,40 +110,79 @@ def genesis(pset, width, height, seed, out, **kw):
     return r
 
 
-def compression(pset, spec, sigma3, speed, out, **kw):
-    return run_deck("compression.lmp", {"set": pset, "spec": spec, "sigma3": sigma3,
-                                        "speed": speed, "out": out}, out,
+def _checkpoint_vars(v, checkpoint):
+    """checkpoint=None keeps the deck's default (inputs/checkpoint.lmp); 0 turns it off."""
+    if checkpoint is not None:
+        v["checkpoint"] = int(checkpoint)
+    return v
+
+
+def compression(pset, spec, sigma3, speed, out, checkpoint=None, **kw):
+    v = _checkpoint_vars({"set": pset, "spec": spec, "sigma3": sigma3, "speed": speed,
+                          "out": out}, checkpoint)
+    return run_deck("compression.lmp", v, out,
                     label=f"{'UCS' if sigma3 == 0 else f'biaxial {sigma3 / 1e6:g} MPa'} {Path(out).name}",
                     **kw)
 
 
-def brazilian(pset, spec, speed, out, **kw):
-    return run_deck("brazilian.lmp", {"set": pset, "spec": spec, "speed": speed, "out": out},
-                    out, label=f"Brazilian {Path(out).name}", **kw)
+def brazilian(pset, spec, speed, out, checkpoint=None, **kw):
+    v = _checkpoint_vars({"set": pset, "spec": spec, "speed": speed, "out": out}, checkpoint)
+    return run_deck("brazilian.lmp", v, out, label=f"Brazilian {Path(out).name}", **kw)
+
+
+def _reuse(path, key):
+    """The results stored at path by a finished earlier call with the same key, else None."""
+    try:
+        d = json.loads(Path(path).read_text())
+    except (OSError, ValueError):
+        return None
+    return d.get("results") if d.get("key") == key else None
+
+
+def _store(path, key, results):
+    tmp = Path(str(path) + ".tmp")
+    tmp.write_text(json.dumps({"key": key, "results": results}, indent=1, default=str))
+    tmp.replace(path)    # atomic: a kill leaves the old file or the new one
 
 
 def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.2,
-                       braz_speed=0.05, jobs=1, quiet=False):
+                       braz_speed=0.05, jobs=1, quiet=False, resume=True, checkpoint=None):
     """Genesis, then every compression test and the Brazilian on that specimen.
-    Returns {'genesis': {...}, 'tests': [{'kind', 'sigma3', 'dir', 'results'}...]}."""
+    Returns {'genesis': {...}, 'tests': [{'kind', 'sigma3', 'dir', 'results'}...]}.
+    resume: a call killed part way and made again with the same arguments keeps the specimen
+    and the finished tests and resumes the others from their checkpoints (resume=False
+    starts every step afresh)."""
     out = Path(out)
     spec_dir = out / "specimen"
-    g = genesis(pset, width, height, seed, spec_dir, quiet=quiet)
     spec = spec_dir / "specimen.restart"
+    gkey = {"set": pset, "width": width, "height": height, "seed": seed,
+            "params": read_parameters(pset)}
+    g = _reuse(spec_dir / "genesis.json", gkey) if resume and spec.exists() else None
+    if g is None:
+        g = genesis(pset, width, height, seed, spec_dir, quiet=quiet)
+        _store(spec_dir / "genesis.json", gkey, g)
     jobs_list = [("compression", s3, out / (f"ucs" if s3 == 0 else f"biaxial-{s3 / 1e6:g}MPa"))
                  for s3 in sigma3s] + [("brazilian", 0.0, out / "brazilian")]
 
     def one(job):
         kind, s3, d = job
-        # each test reads the specimen's clumps from its own folder
-        d.mkdir(parents=True, exist_ok=True)
-        rigid = spec_dir / "clumps.rigid"
-        if rigid.exists():
-            (d / "clumps.rigid").write_bytes(rigid.read_bytes())
-        if kind == "compression":
-            r = compression(pset, spec, s3, speed, d, quiet=quiet)
-        else:
-            r = brazilian(pset, spec, braz_speed, d, quiet=quiet)
+        key = {"genesis": gkey, "kind": kind, "sigma3": s3,
+               "speed": speed if kind == "compression" else braz_speed, "checkpoint": checkpoint}
+        r = _reuse(d / "result.json", key) if resume else None
+        if r is None:
+            # each test reads the specimen's clumps from its own folder
+            d.mkdir(parents=True, exist_ok=True)
+            if not resume:
+                for f in d.glob("checkpoint*"):
+                    f.unlink()
+            rigid = spec_dir / "clumps.rigid"
+            if rigid.exists() and not (d / "checkpoint.vars").exists():
+                (d / "clumps.rigid").write_bytes(rigid.read_bytes())
+            if kind == "compression":
+                r = compression(pset, spec, s3, speed, d, quiet=quiet, checkpoint=checkpoint)
+            else:
+                r = brazilian(pset, spec, braz_speed, d, quiet=quiet, checkpoint=checkpoint)
+            _store(d / "result.json", key, r)
         return {"kind": kind, "sigma3": s3, "dir": str(d), "results": r}
 
     with ThreadPoolExecutor(max_workers=max(1, jobs)) as ex:

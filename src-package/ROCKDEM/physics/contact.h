@@ -53,6 +53,19 @@ inline bool contact_shear_update(const ContactLaw &c, double fn, double dus, dou
   return false;
 }
 
+// energy dissipated by the Coulomb slip of one shear update (fs_trial = fs_old - ks dus, the
+// elastic trial force; fs_new = after the slip limit): the limit force times the plastic slip
+// (fs_trial - fs_new) / ks, >= 0, 0 without slip. On the step's path (elastic to the limit,
+// then sliding at it) dissipation + the spring's energy change = the work of the shear force
+// on the increment; the trial-state excess (fs_trial^2 - fs_new^2) / (2 ks) would count the
+// overshoot (fs_trial - fs_new)^2 / (2 ks) as well, which grows with violent sliding
+// (model.md section 2; issue 9 energy balance).
+inline double contact_slip_dissipation(const ContactLaw &c, double fs_trial, double fs_new)
+{
+  if (c.ks <= 0.0) return 0.0;
+  return fs_new * (fs_trial - fs_new) / c.ks;
+}
+
 inline double contact_energy(const ContactLaw &c, double overlap, double fs)
 {
   double e = overlap > 0.0 ? 0.5 * c.kn * overlap * overlap : 0.0;

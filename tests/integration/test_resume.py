@@ -1,0 +1,227 @@
+"""Checkpoint and resume (issue 9 item 5): a compression or Brazilian test killed with SIGKILL
+part way, after at least one checkpoint, and started again with the same command resumes from
+its last checkpoint and ends exactly as an uninterrupted run of the same command on as many
+ranks: the same crack log, time series, final particle dump and RESULT lines, byte for byte.
+
+Why exact: an uninterrupted run with checkpoints goes through the same resume after each
+checkpoint it writes (clear, read the restart, the deck again), so both execute the same
+commands on the same state; the restart holds every double in binary and the deck variables
+are written with 17 digits. (Without that, fix rigid/small rebuilding its bodies on a restart
+and the rebuilt neighbour lists change the force sums by round-off, which the fracture
+amplifies: 1e-4 in sigma_c within 5000 steps on this specimen.)
+
+The runs go through rockdem_tools.runner, so "the same command" is the Python driver's call;
+the killed call runs in its own process group and is killed with everything it started."""
+import os
+import random
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from rockdem_tools import runner
+
+W, H = 0.008, 0.016
+PSET = "sulfaset-clumped"
+
+
+@pytest.fixture(scope="module")
+def specimen(tmp_path_factory):
+    out = tmp_path_factory.mktemp("spec")
+    runner.genesis(PSET, W, H, 3, out, quiet=True)
+    return out
+
+
+def call(kind, spec, out, ranks, speed, checkpoint, sigma3=0.0):
+    """The Python source of the runner call (the 'command' that is killed and re-run)."""
+    if kind == "compression":
+        return (f"runner.compression({PSET!r}, {str(spec)!r}, {sigma3!r}, {speed!r}, "
+                f"{str(out)!r}, checkpoint={checkpoint}, np_ranks={ranks}, quiet=True)")
+    return (f"runner.brazilian({PSET!r}, {str(spec)!r}, {speed!r}, {str(out)!r}, "
+            f"checkpoint={checkpoint}, np_ranks={ranks}, quiet=True)")
+
+
+def run_call(src):
+    return eval(src, {"runner": runner})
+
+
+def prepare(spec, out):
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "clumps.rigid").write_bytes((spec / "clumps.rigid").read_bytes())
+
+
+def job_processes(out):
+    pids = []
+    for p in Path("/proc").iterdir():
+        if not p.name.isdigit():
+            continue
+        try:
+            cmd = (p / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+        except OSError:
+            continue
+        if str(out) in cmd and "lmp" in cmd:
+            pids.append(int(p.name))
+    return pids
+
+
+def kill_after_checkpoint(src, out, seed, timeout=300):
+    """Start the call in its own process group; once a checkpoint exists, wait a random-ish
+    while and SIGKILL the group. Returns the step of the checkpoint seen at the kill."""
+    proc = subprocess.Popen([sys.executable, "-c", f"from rockdem_tools import runner\n{src}"],
+                            start_new_session=True, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    t0 = time.time()
+    while not (out / "checkpoint.vars").exists():
+        assert proc.poll() is None, "the run ended before its first checkpoint"
+        assert time.time() - t0 < timeout, "no checkpoint within the timeout"
+        time.sleep(0.02)
+    time.sleep(random.Random(seed).uniform(0.05, 0.8))
+    assert proc.poll() is None, "the run ended before the kill: lengthen it"
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    # Open MPI puts its ranks in process groups of their own: kill the job's ranks as well
+    # (found by the run folder on their command line, unique to this test)
+    for _ in range(100):
+        left = job_processes(out)
+        if not left:
+            break
+        for pid in left:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        time.sleep(0.05)
+    assert not job_processes(out), "every process of the killed run is gone"
+    m = re.search(r"ckpt_step index (\d+)", (out / "checkpoint.vars").read_text())
+    assert m and not (out / "final.dump").exists(), "killed mid-run, checkpoint left behind"
+    return int(m.group(1))
+
+
+def rows(path):
+    return np.loadtxt(path, comments="#", ndmin=2)
+
+
+def compare(res, ref, out, refdir, ckpt_step):
+    assert {k: v for k, v in res.items() if k != "seconds"} == \
+        {k: v for k, v in ref.items() if k != "seconds"}
+    for f in ("cracks.txt", "timeseries.txt", "final.dump"):
+        assert (out / f).read_bytes() == (refdir / f).read_bytes(), f"{f} differs"
+    ts = rows(out / "timeseries.txt")
+    # continuous: rows every printevery steps, each step once but at the chunk boundaries
+    # (fix print writes the boundary row again at each run's setup, in both runs alike)
+    steps = ts[:, 0]
+    assert np.all(np.diff(steps) >= 0) and set(np.diff(steps)) <= {0.0, 100.0}
+    assert ckpt_step in steps and steps[-1] > ckpt_step
+    c = rows(out / "cracks.txt")
+    keys = [(int(r[0]), int(r[3]), int(r[4])) for r in c]
+    assert len(keys) == len(set(keys)), "no crack recorded twice"
+    assert not (out / "checkpoint.vars").exists() and not list(out.glob("checkpoint-*")), \
+        "a finished run removes its checkpoint"
+
+
+@pytest.mark.parametrize("kind,ranks,speed,checkpoint", [
+    ("compression", 1, 0.05, 3000),
+    ("compression", 2, 0.2, 2000),
+    ("brazilian", 1, 0.01, 2000),
+])
+def test_kill_and_resume_matches_uninterrupted(tmp_path, specimen, kind, ranks, speed,
+                                               checkpoint):
+    spec = specimen / "specimen.restart"
+    refdir, out = tmp_path / "ref", tmp_path / "killed"
+    prepare(specimen, refdir)
+    prepare(specimen, out)
+    ref = run_call(call(kind, spec, refdir, ranks, speed, checkpoint))
+    assert ref["steps"] > 0
+    src = call(kind, spec, out, ranks, speed, checkpoint)
+    ckpt = kill_after_checkpoint(src, out, seed=ranks * 7 + len(kind))
+    res = run_call(src)
+    assert (out / "log.lammps.1").exists(), "the runner keeps the killed run's log"
+    log = (out / "log.lammps").read_text()
+    assert f"resuming from the checkpoint of step {ckpt}" in log
+    compare(res, ref, out, refdir, ckpt)
+    if kind == "compression":
+        c = rows(out / "cracks.txt")
+        assert c.shape[0] > 10 and c[:, 0].max() > ckpt, "cracks form after the checkpoint"
+
+
+def test_biaxial_resume_matches(tmp_path, specimen):
+    """sigma3 > 0: the servo side walls and the isotropic phase are restored too."""
+    spec = specimen / "specimen.restart"
+    refdir, out = tmp_path / "ref", tmp_path / "killed"
+    prepare(specimen, refdir)
+    prepare(specimen, out)
+    ref = run_call(call("compression", spec, refdir, 1, 0.1, 3000, sigma3=1e6))
+    src = call("compression", spec, out, 1, 0.1, 3000, sigma3=1e6)
+    ckpt = kill_after_checkpoint(src, out, seed=5)
+    res = run_call(src)
+    assert "isotropic_steps" in res
+    compare(res, ref, out, refdir, ckpt)
+
+
+def test_resume_refuses_another_command(tmp_path, specimen):
+    """A checkpoint left by one command is not resumed by a different one."""
+    spec = specimen / "specimen.restart"
+    out = tmp_path / "killed"
+    prepare(specimen, out)
+    src = call("compression", spec, out, 1, 0.05, 3000)
+    kill_after_checkpoint(src, out, seed=1)
+    with pytest.raises(runner.RunError, match=r"saved with speed = 0.05, this run has speed = 0.1"):
+        runner.compression(PSET, spec, 0.0, 0.1, out, checkpoint=3000, quiet=True)
+
+
+def test_checkpoint_zero_writes_none(tmp_path, specimen):
+    out = tmp_path / "nock"
+    prepare(specimen, out)
+    r = runner.compression(PSET, specimen / "specimen.restart", 0.0, 0.2, out, checkpoint=0,
+                           quiet=True)
+    assert r["steps"] > 0
+    assert "rock/checkpoint: step" not in (out / "log.lammps").read_text()
+    assert not list(out.glob("checkpoint*"))
+
+
+TRUNC_DECK = """
+dimension 2
+region box block 0 1 0 1 -0.5 0.5
+create_box 1 box
+mass 1 1
+reset_timestep 300
+rock/checkpoint truncate cracks.txt
+rock/checkpoint truncate/setup ts.txt
+rock/checkpoint truncate/dump dump.txt
+rock/checkpoint truncate missing.txt
+"""
+
+
+def test_truncate_rules(lmp, tmp_path):
+    d = tmp_path / "trunc"
+    d.mkdir()
+    (d / "cracks.txt").write_text("# header\n# cols\n100 a\n300 b\n300 c\n301 d\n400 e\n")
+    # a resumed fix print file: the killed run's comment line after its checkpoint goes with
+    # the rows after it; a comment line followed by a kept row stays
+    (d / "ts.txt").write_text("# title\n100 x\n200 x\n# continued\n200 x\n300 x\n# continued\n"
+                              "300 x\n400 x\n")
+    frame = "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id\n1\n"
+    (d / "dump.txt").write_text("".join(frame.format(s) for s in (100, 200, 300, 400)))
+    res = lmp(TRUNC_DECK, subdir="trunc")
+    assert res.returncode == 0
+    assert (d / "cracks.txt").read_text() == "# header\n# cols\n100 a\n300 b\n300 c\n"
+    assert (d / "ts.txt").read_text() == "# title\n100 x\n200 x\n# continued\n200 x\n"
+    assert (d / "dump.txt").read_text() == "".join(frame.format(s) for s in (100, 200))
+    assert "missing.txt does not exist" in res.output
+
+
+@pytest.mark.parametrize("line,msg", [
+    ("rock/checkpoint frobnicate x", "unknown action 'frobnicate'"),
+    ("rock/checkpoint save ck nosuchvar", "variable nosuchvar does not exist"),
+    ("rock/checkpoint load nosuchbase", "cannot read nosuchbase.vars"),
+    ("rock/checkpoint clear", "missing argument"),
+])
+def test_checkpoint_errors(lmp, line, msg):
+    res = lmp("dimension 2\nregion box block 0 1 0 1 -0.5 0.5\ncreate_box 1 box\nmass 1 1\n"
+              + line + "\n", check=False)
+    assert res.returncode != 0 and msg in (res.error_message() or ""), res.output[-500:]
