@@ -310,6 +310,7 @@ void BondRockPBond::compute(int eflag, int vflag)
         rec[FixRockCrack::FS] = s.fs;
         rec[FixRockCrack::MOMENT] = s.m;
         fix_crack->add(rec);
+        fix_crack->add_energy(ROCKDEM::pbond_energy(g, fn, s.fs, s.m));
       }
       bondlist[n][2] = 0;
       remove_bond(i, j);

@@ -25,12 +25,13 @@ FixRockCrack::FixRockCrack(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), fp(nullptr), filename(nullptr), append(0), vector_step(-1)
 {
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 4;
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
   nevery = 100;
   for (int k = 0; k < 3; k++) counts[k] = pending_local[k] = 0;
+  released_local = 0.0;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -179,7 +180,8 @@ void FixRockCrack::flush()
 }
 
 /* ----------------------------------------------------------------------
-   crack counts: 1 = total, 2 = tension, 3 = shear (usable every step)
+   crack counts: 1 = total, 2 = tension, 3 = shear; 4 = strain energy released by the
+   failed bonds (usable every step)
 ------------------------------------------------------------------------- */
 
 double FixRockCrack::compute_vector(int n)
@@ -188,6 +190,7 @@ double FixRockCrack::compute_vector(int n)
     bigint sum[3];
     MPI_Allreduce(pending_local, sum, 3, MPI_LMP_BIGINT, MPI_SUM, world);
     for (int k = 0; k < 3; k++) vector_cache[k] = static_cast<double>(counts[k] + sum[k]);
+    MPI_Allreduce(&released_local, &vector_cache[3], 1, MPI_DOUBLE, MPI_SUM, world);
     vector_step = update->ntimestep;
   }
   return vector_cache[n];
@@ -198,11 +201,14 @@ double FixRockCrack::compute_vector(int n)
 void FixRockCrack::write_restart(FILE *fpr)
 {
   flush();    // called on every rank: the counts saved are exact at any step
+  double released = 0.0;
+  MPI_Allreduce(&released_local, &released, 1, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me != 0) return;
-  double list[3] = {(double) counts[0], (double) counts[1], (double) counts[2]};
-  int size = 3 * sizeof(double);
+  // -1 marks this layout; older restarts hold the three counts only
+  double list[5] = {-1.0, (double) counts[0], (double) counts[1], (double) counts[2], released};
+  int size = 5 * sizeof(double);
   fwrite(&size, sizeof(int), 1, fpr);
-  fwrite(list, sizeof(double), 3, fpr);
+  fwrite(list, sizeof(double), 5, fpr);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -210,7 +216,10 @@ void FixRockCrack::write_restart(FILE *fpr)
 void FixRockCrack::restart(char *buf)
 {
   auto list = (double *) buf;
-  for (int k = 0; k < 3; k++) counts[k] = static_cast<bigint>(list[k]);
+  const int off = list[0] < 0.0 ? 1 : 0;
+  for (int k = 0; k < 3; k++) counts[k] = static_cast<bigint>(list[k + off]);
+  // the released energy restarts on rank 0 only, so the sum over ranks is the total
+  released_local = (off && comm->me == 0) ? list[4] : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

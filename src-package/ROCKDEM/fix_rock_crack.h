@@ -36,6 +36,8 @@ class FixRockCrack : public Fix {
 
   // called by bond rock/pbond on the one rank that records a failure
   void add(const double *record);
+  // strain energy the failed bond held (released), added on the rank that records it
+  void add_energy(double e) { released_local += e; }
 
  private:
   FILE *fp;
@@ -44,7 +46,8 @@ class FixRockCrack : public Fix {
   bigint counts[3];         // total, tension, shear committed across ranks (all ranks agree)
   bigint pending_local[3];  // local counts not yet reduced
   bigint vector_step;
-  double vector_cache[3];
+  double vector_cache[4];
+  double released_local;    // released energy on this rank (rank 0 also holds a restart's)
   std::vector<double> pending;    // local records not yet written
 
   void flush();

@@ -23,6 +23,10 @@ class FixRockDamping : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void end_of_step() override;
+  double compute_scalar() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -40,6 +44,10 @@ class FixRockDamping : public Fix {
   // signs of vx, vy, omega_z seen by the last damped step (UNKNOWN before any):
   // setup reuses them, so a second run or a restart continues exactly
   double **vsign;
+  int energy;           // keyword energy yes: tally the dissipation
+  int nmax_fd;
+  double **fd;          // undamped force and torque of this step (energy yes)
+  double dissipated;    // this rank's share of the dissipated energy
 
   void damp(bool use_stored);
 };

@@ -32,7 +32,7 @@ using namespace FixConst;
 ------------------------------------------------------------------------- */
 
 FixRockTimestep::FixRockTimestep(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), safety(0.8), dt_crit(0.0), warned(0), nmax(0), kt(nullptr), kr(nullptr),
+    Fix(lmp, narg, arg), safety(0.8), dt_crit(0.0), warned(0), warned_crit(0), nmax(0), kt(nullptr), kr(nullptr),
     pair(nullptr), bond(nullptr)
 {
   scalar_flag = 1;
@@ -141,6 +141,18 @@ void FixRockTimestep::evaluate(bool report)
                    "rock/timestep: critical time step {:.6g} (body estimate), safety {} -> "
                    "recommended {:.6g}; timestep {:.6g} = {:.3f} x critical\n",
                    dt_crit, safety, safety * dt_crit, dt, dt / dt_crit);
+  // past the critical step itself the central-difference scheme grows every mode faster than
+  // the step: say so plainly (detected at setup, or on the step the critical step fell below
+  // the timestep with every N), before the energy has grown
+  if (dt > dt_crit && !warned_crit) {
+    warned_crit = 1;
+    warned = 1;
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix rock/timestep: timestep {:.6g} exceeds the critical step {:.6g} "
+                     "({:.3f} x critical) at step {}: the run is unstable",
+                     dt, dt_crit, dt / dt_crit, update->ntimestep);
+  }
   if (dt > safety * dt_crit && !warned) {
     warned = 1;
     if (comm->me == 0)

@@ -32,7 +32,8 @@ class FixRockTimestep : public Fix {
  private:
   double safety;
   double dt_crit;    // min over bodies of min(sqrt(m/kt), sqrt(I/kr)), before the safety factor
-  int warned;
+  int warned;         // the safe step was exceeded (warned once)
+  int warned_crit;    // the critical step itself was exceeded (warned once)
   int nmax;
   double *kt, *kr;
   class PairRockContact *pair;

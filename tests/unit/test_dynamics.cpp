@@ -10,6 +10,39 @@ using namespace ROCKDEM;
 
 /* ------------------------------------------------------------------ local damping */
 
+TEST(LocalDampingDissipation, PositiveWhileTheSignHolds)
+{
+  // F_d = -alpha |F| sign(v): removes alpha |F| |v| dt whatever the force's sign
+  EXPECT_DOUBLE_EQ(local_damping_dissipation(10.0, 1.0, 0.7, 2.0, 1e-3), 0.7 * 10.0 * 2.0e-3);
+  EXPECT_DOUBLE_EQ(local_damping_dissipation(-10.0, 1.0, 0.7, 2.0, 1e-3), 0.7 * 10.0 * 2.0e-3);
+  EXPECT_DOUBLE_EQ(local_damping_dissipation(10.0, -1.0, 0.7, -2.0, 1e-3), 0.7 * 10.0 * 2.0e-3);
+  EXPECT_EQ(local_damping_dissipation(10.0, 0.0, 0.7, 2.0, 1e-3), 0.0);    // sign 0: undamped
+  // the velocity reversed within the step: the damping force did positive work
+  EXPECT_LT(local_damping_dissipation(10.0, 1.0, 0.7, -0.5, 1e-3), 0.0);
+}
+
+TEST(LocalDampingDissipation, ClosesTheKineticEnergyOfAVerletStep)
+{
+  // one mass under a constant force with damping, velocity Verlet: the half-step kinetic
+  // energy changes by (F + F_d) v_n dt exactly, so external work - dissipation = dKE
+  const double m = 2.0, dt = 1e-3, alpha = 0.7, fext = 3.0;
+  double v = 0.1, work = 0.0, diss = 0.0;
+  double vh = v;    // half-step velocity before the first force
+  const double ke0 = 0.5 * m * vh * vh;
+  for (int k = 0; k < 1000; k++) {
+    const double s = vh > 0 ? 1.0 : (vh < 0 ? -1.0 : 0.0);
+    const double f = local_damping(fext, s, alpha);
+    const double vn = vh + 0.5 * dt * f / m;    // full-step velocity paired with f
+    work += fext * vn * dt;
+    diss += local_damping_dissipation(fext, s, alpha, vn, dt);
+    vh = vn + 0.5 * dt * f / m;
+    v = vn;
+  }
+  EXPECT_GT(v, 0.1);
+  EXPECT_NEAR(work - diss, 0.5 * m * vh * vh - ke0, 1e-12);
+  EXPECT_NEAR(diss, alpha * work, 1e-12);    // constant force along v: alpha of the work
+}
+
 TEST(LocalDamping, PositiveVelocity)
 {
   // F + F_d, F_d = -alpha |F| sign(v)

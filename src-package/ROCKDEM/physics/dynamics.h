@@ -18,6 +18,15 @@ inline double local_damping(double f, double v, double alpha)
   return f;
 }
 
+// energy removed by local damping over one step: minus the work of the damping force
+// F_d = local_damping(f, vsign, alpha) - f (signs from the velocity the damping saw) on the
+// velocity v the integrator pairs with the force (velocity Verlet: the full-step one, for which
+// sum_k F_k v dt is exactly the change of the half-step kinetic energy)
+inline double local_damping_dissipation(double f, double vsign, double alpha, double v, double dt)
+{
+  return -(local_damping(f, vsign, alpha) - f) * v * dt;
+}
+
 // critical time step of one body: min(sqrt(m / kt), sqrt(I / kr)); infinite when free
 inline double body_critical_dt(double mass, double inertia, double kt, double kr)
 {
