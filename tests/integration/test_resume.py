@@ -117,6 +117,11 @@ def compare(res, ref, out, refdir, ckpt_step):
     steps = ts[:, 0]
     assert np.all(np.diff(steps) >= 0) and set(np.diff(steps)) <= {0.0, 100.0}
     assert ckpt_step in steps and steps[-1] > ckpt_step
+    # the tools read it with its header (the continuation comment is one word, never a header)
+    from rockdem_tools import io
+    cols = io.read_series(out / "timeseries.txt")
+    assert "step" in cols and len(cols["step"]) == ts.shape[0]
+    assert "# continued_from_checkpoint" in (out / "timeseries.txt").read_text()
     c = rows(out / "cracks.txt")
     keys = [(int(r[0]), int(r[3]), int(r[4])) for r in c]
     assert len(keys) == len(set(keys)), "no crack recorded twice"
