@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""bench pareto: run time against error for the time-step safety factor and the local damping
+coefficient (issue 9 item 1), on a small sulfaset-clumped specimen. Writes
+bench/results/pareto-dt_safety.json and pareto-damping.json ({"parameter", "values", "wall_s",
+"error", "default"} + extras) and a PNG next to each.
+
+- dt_safety (timestep = f x the critical step of fix rock/timestep; 0.1 ... 1.0): the UCS
+  (inputs/compression.lmp, -var dtsafety f); error = |sigma_c - sigma_c(f = 0.1)| /
+  sigma_c(f = 0.1). Also the energy error of an undamped bonded lattice over the same physical
+  time (bench/stability.py's vibration deck): the largest relative change of the total energy.
+- damping (alpha 0.3 ... 0.9, -var damping): the UCS at the default platen speed; error =
+  |sigma_c - sigma_c(ref)| / sigma_c(ref) with the reference alpha 0.7 at a quarter of the
+  speed (closer to quasi-static).
+Cost: wall seconds of each deck (the machine is shared: noisy) and the number of steps (not).
+
+Run with `tools/rockdem bench pareto [--only dt_safety|damping] [--width W --height H]`."""
+import argparse
+import json
+import importlib.util
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+from rockdem_tools import io, runner   # noqa: E402
+
+RESULTS = ROOT / "bench" / "results"
+SET = "sulfaset-clumped"
+
+
+def stability_module():
+    spec = importlib.util.spec_from_file_location("stability", ROOT / "bench" / "stability.py")
+    m = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(m)
+    return m
+
+
+def ucs(spec_dir, out, speed, **extra):
+    out.mkdir(parents=True, exist_ok=True)
+    rigid = spec_dir / "clumps.rigid"
+    if rigid.exists():
+        (out / "clumps.rigid").write_bytes(rigid.read_bytes())
+    v = {"set": SET, "spec": spec_dir / "specimen.restart", "sigma3": 0.0, "speed": speed,
+         "out": out, "checkpoint": 0}
+    v.update(extra)
+    t0 = time.time()
+    r = runner.run_deck("compression.lmp", v, out, label=f"UCS {out.name}", quiet=True)
+    first = io.read_series(out / "timeseries.txt")["step"][0]    # the specimen's last step
+    return {"sigma_c_MPa": r["peak_stress_MPa"], "steps": int(r["steps"] - first),
+            "wall_s": time.time() - t0}
+
+
+def plot(res, path, xlabel="wall time (s)"):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    ax.plot(res["wall_s"], res["error"], "o-", color="C0")
+    for v, w, e in zip(res["values"], res["wall_s"], res["error"]):
+        ax.annotate(f"{v:g}", (w, e), textcoords="offset points", xytext=(4, 4), fontsize=8)
+    k = res["values"].index(res["default"])
+    ax.plot([res["wall_s"][k]], [res["error"][k]], "s", ms=11, mfc="none", color="C3",
+            label=f"default {res['parameter']} = {res['default']:g}")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(res["error_definition_short"])
+    ax.set_yscale("symlog", linthresh=1e-4)
+    ax.set_title(f"run time against error: {res['parameter']}")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def sweep_dt(spec_dir, tmp, speed):
+    values = [0.1, 0.2, 0.4, 0.6, 0.8, 1.0]
+    runs = {f: ucs(spec_dir, tmp / f"dt{f}", speed, dtsafety=f) for f in values}
+    ref = runs[0.1]["sigma_c_MPa"]
+    S = stability_module()
+    # undamped lattice, the same physical time for every f: 2000 steps at f = 1
+    vib = {f: S.vibration(tmp, f"vib{f}", 12, 14, f, int(round(2000 / f))) for f in values}
+    res = {"parameter": "dt_safety", "values": values,
+           "wall_s": [runs[f]["wall_s"] for f in values],
+           "error": [abs(runs[f]["sigma_c_MPa"] - ref) / ref for f in values],
+           "default": 0.8,
+           "error_definition": "|sigma_c - sigma_c(dt_safety 0.1)| / sigma_c(dt_safety 0.1), "
+                               "UCS of one small specimen",
+           "error_definition_short": "sigma_c error vs dt 0.1 x critical",
+           "sigma_c_MPa": [runs[f]["sigma_c_MPa"] for f in values],
+           "steps": [runs[f]["steps"] for f in values],
+           "energy_error_undamped": [vib[f]["max_rel_energy_change"] for f in values],
+           "energy_drift_undamped": [vib[f]["rel_energy_drift"] for f in values],
+           "speed_m_s": speed}
+    return res
+
+
+def sweep_damping(spec_dir, tmp, speed):
+    values = [0.3, 0.5, 0.7, 0.9]
+    runs = {a: ucs(spec_dir, tmp / f"a{a}", speed, damping=a) for a in values}
+    refrun = ucs(spec_dir, tmp / "aref", speed / 4, damping=0.7)
+    ref = refrun["sigma_c_MPa"]
+    return {"parameter": "damping", "values": values,
+            "wall_s": [runs[a]["wall_s"] for a in values],
+            "error": [abs(runs[a]["sigma_c_MPa"] - ref) / ref for a in values],
+            "default": 0.7,
+            "error_definition": "|sigma_c - sigma_c(ref)| / sigma_c(ref), ref = alpha 0.7 at "
+                                "a quarter of the platen speed; UCS of one small specimen",
+            "error_definition_short": "sigma_c error vs slow reference",
+            "sigma_c_MPa": [runs[a]["sigma_c_MPa"] for a in values],
+            "steps": [runs[a]["steps"] for a in values],
+            "reference": {"damping": 0.7, "speed_m_s": speed / 4, **refrun},
+            "speed_m_s": speed}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--only", choices=("dt_safety", "damping"))
+    ap.add_argument("--width", type=float, default=0.008)
+    ap.add_argument("--height", type=float, default=0.016)
+    ap.add_argument("--seed", type=int, default=3)
+    ap.add_argument("--speed", type=float, default=0.2, help="platen speed (m/s), the default")
+    a = ap.parse_args()
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        spec_dir = tmp / "spec"
+        g = runner.genesis(SET, a.width, a.height, a.seed, spec_dir, quiet=True)
+        for name, fn in (("dt_safety", sweep_dt), ("damping", sweep_damping)):
+            if a.only and a.only != name:
+                continue
+            t0 = time.time()
+            res = fn(spec_dir, tmp, a.speed)
+            res.update({"set": SET, "disks": int(g["disks"]), "seed": a.seed,
+                        "specimen_m": [a.width, a.height], "seconds": time.time() - t0})
+            (RESULTS / f"pareto-{name}.json").write_text(json.dumps(res, indent=2) + "\n")
+            plot(res, RESULTS / f"pareto-{name}.png")
+            print(name, json.dumps({k: res[k] for k in ("values", "error", "wall_s", "steps")}),
+                  flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""bench scale: a 2D bonded specimen of 10^6 disks (issue 9 item 2), built and run intact on 1
+and 2 MPI ranks; memory per disk including its bonds; atom-steps/s. Writes
+bench/results/scale.json.
+
+The specimen is the one of `bench bond` (bench/decks/specimen.lmp + in.bond.ours): a periodic
+hexagonal packing of size x size just-touching disks, every nearest-neighbour pair bonded
+(3 bonds per disk), rock/pbond + rock/contact, small random velocities, nothing breaks.
+
+Memory: the peak resident set size of the LAMMPS process (wait4 ru_maxrss) on 1 rank for the
+full size and for a small copy; bytes_per_disk = the difference over the difference in disks,
+so the executable, libraries and fixed buffers do not count. LAMMPS's own estimate ("Per MPI
+rank memory allocation", the arrays it knows of) is recorded next to it.
+Speed: LAMMPS's loop time, atom-steps/s = disks x steps / loop time; efficiency on 2 ranks =
+rate(2) / (2 rate(1)). The machine's cores are shared: the JSON records % CPU use.
+
+Run it with `tools/rockdem bench scale [--size N] [--steps N] [--small N]`."""
+import argparse
+import datetime
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+import bond as B    # noqa: E402  (specimen, material, command line and log parser)
+
+RESULTS = ROOT / "bench" / "results"
+
+
+def run(size, steps, dt, ranks, log):
+    """One run of in.bond.ours; returns bond.parse_log's dict plus the peak RSS (bytes) and the
+    LAMMPS memory estimate (bytes per rank, max)."""
+    deck = B.DECKS / "in.bond.ours"
+    variables = {"deckdir": str(B.DECKS), "n": size, "d": B.D, "rho": B.RHO, "T": B.temperature(),
+                 "vseed": B.VSEED, "dt": dt, "steps": steps, "mu": B.MU, "strength": B.STRENGTH,
+                 "ec": B.EC, "kratio": B.KRATIO}
+    cmd = B.lmp_cmd(ranks) + ["-in", str(deck), "-log", str(log), "-screen", "none", "-nocite"]
+    for k, v in variables.items():
+        cmd += ["-var", k, repr(v) if isinstance(v, float) else str(v)]
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    t0 = time.time()
+    with tempfile.TemporaryDirectory(prefix="rockdem-scale-") as work:
+        proc = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE, env=env)
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        err = proc.stderr.read().decode(errors="replace")
+    text = Path(log).read_text() if Path(log).exists() else ""
+    if proc.returncode != 0:
+        sys.exit(f"bench scale: LAMMPS failed on {ranks} rank(s) at size {size} "
+                 f"(rc {proc.returncode}): {re.findall(r'ERROR.*', text + err)[:1] or err[-2000:]}")
+    r = B.parse_log(text, "ours", ranks, log)
+    r["wall_s"] = time.time() - t0
+    r["max_rss_bytes"] = usage.ru_maxrss * 1024    # Linux: kilobytes
+    m = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| \S+ \| (\S+) Mbytes",
+                   text)
+    r["lammps_mem_bytes_per_rank"] = float(m[-1]) * 1024 * 1024 if m else None
+    return r
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--size", type=int, default=1000, help="disks per side (even; 1000 = 10^6)")
+    ap.add_argument("--small", type=int, default=100, help="disks per side of the memory baseline")
+    ap.add_argument("--steps", type=int, default=200, help="time steps per run")
+    ap.add_argument("--out", default=str(RESULTS / "scale.json"))
+    a = ap.parse_args()
+    if a.size % 2 or a.small % 2 or a.small >= a.size:
+        ap.error("--size and --small must be even, --small < --size")
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    mach = B.machine()
+    dt = B.DT_FACTOR * B.critical_dt()
+    t0 = time.time()
+    small = run(a.small, a.steps, dt, 1, RESULTS / "scale-small-np1.log")
+    r1 = run(a.size, a.steps, dt, 1, RESULTS / "scale-np1.log")
+    r2 = run(a.size, a.steps, dt, 2, RESULTS / "scale-np2.log")
+    disks, bonds = r1["atoms"], r1["bonds_initial"]
+    per_disk = (r1["max_rss_bytes"] - small["max_rss_bytes"]) / (disks - small["atoms"])
+    lmp_per_disk = ((r1["lammps_mem_bytes_per_rank"] - small["lammps_mem_bytes_per_rank"])
+                    / (disks - small["atoms"])) if r1["lammps_mem_bytes_per_rank"] else None
+    problems = []
+    for tag, r in (("np1", r1), ("np2", r2)):
+        if r["bonds_final"] != r["bonds_initial"] or r["bonds_initial"] != 3 * r["atoms"]:
+            problems.append(f"{tag}: bonds {r['bonds_initial']} -> {r['bonds_final']}")
+        if r["dangerous_builds"]:
+            problems.append(f"{tag}: {r['dangerous_builds']} dangerous builds")
+    out = {
+        "benchmark": "scale",
+        "disks": disks,
+        "bonds": bonds,
+        "bytes_per_disk": per_disk,
+        "atom_steps_per_s_1rank": r1["atom_steps_per_s"],
+        "atom_steps_per_s_2rank": r2["atom_steps_per_s"],
+        "efficiency_2rank": r2["atom_steps_per_s"] / (2 * r1["atom_steps_per_s"]),
+        "bytes_per_disk_definition": "(peak RSS at full size - peak RSS at the small size) / "
+                                     "(difference in disks), 1 rank; includes the 3 bonds "
+                                     "per disk, their history, contacts, neighbour lists",
+        "bytes_per_bond_share": per_disk / 3.0,
+        "lammps_estimate_bytes_per_disk": lmp_per_disk,
+        "max_rss_bytes_full_1rank": r1["max_rss_bytes"],
+        "max_rss_bytes_small_1rank": small["max_rss_bytes"],
+        "small_disks": small["atoms"],
+        "steps": a.steps,
+        "cpu_use_percent": {"np1": r1["cpu_use_percent"], "np2": r2["cpu_use_percent"]},
+        "loop_time_s": {"np1": r1["loop_time_s"], "np2": r2["loop_time_s"]},
+        "wall_s_incl_setup": {"np1": r1["wall_s"], "np2": r2["wall_s"]},
+        "ns_per_bond": {"np1": r1["ns_per_bond"], "np2": r2["ns_per_bond"]},
+        "targets": {"bytes_per_disk_max": 1024, "efficiency_min": 0.9},
+        "intact": not problems,
+        "problems": problems,
+        "timestep_s": dt,
+        "machine": mach,
+        "date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
+        "seconds": time.time() - t0,
+    }
+    Path(a.out).write_text(json.dumps(out, indent=2) + "\n")
+    for k in ("disks", "bonds", "bytes_per_disk", "lammps_estimate_bytes_per_disk",
+              "atom_steps_per_s_1rank", "atom_steps_per_s_2rank", "efficiency_2rank",
+              "cpu_use_percent", "problems"):
+        print(f"{k:32s} {out[k]}")
+
+
+if __name__ == "__main__":
+    main()
