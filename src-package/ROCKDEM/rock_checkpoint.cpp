@@ -10,7 +10,7 @@
                                           same name first)
    rock/checkpoint check BASE             error unless each match variable of BASE.vars has the
                                           same value now (a resume must be the same command)
-   rock/checkpoint clear BASE             delete BASE.vars and the restart it names
+   rock/checkpoint clear BASE             delete BASE.vars and every BASE-<step>.restart[.rigid]
    rock/checkpoint truncate FILE ...      keep the "#" lines and the rows whose first column
                                           (a step) is <= the current step
    rock/checkpoint truncate/setup FILE .. the same for rows < the current step (fix print files:
@@ -29,6 +29,7 @@
 #include "comm.h"
 #include "error.h"
 #include "input.h"
+#include "platform.h"
 #include "update.h"
 #include "variable.h"
 
@@ -216,11 +217,20 @@ void RockCheckpoint::clear(const std::string &base)
 {
   if (comm->me != 0) return;
   const std::string varsfile = base + ".vars";
-  const std::string restart = read_var(varsfile, "ckpt_restart");
   std::remove(varsfile.c_str());
-  if (!restart.empty()) {
-    std::remove(restart.c_str());
-    std::remove((restart + ".rigid").c_str());
+  std::remove((varsfile + ".tmp").c_str());
+  // every BASE-<step>.restart[.rigid]: also one a kill left between the rename of the vars
+  // file and the removal of the previous restart
+  const std::string dir = platform::path_dirname(base);
+  const std::string stem = platform::path_basename(base) + "-";
+  for (const auto &name : platform::list_directory(dir)) {
+    if (name.compare(0, stem.size(), stem) != 0) continue;
+    std::string rest = name.substr(stem.size());
+    const size_t digits = rest.find_first_not_of("0123456789");
+    if (digits == 0 || digits == std::string::npos) continue;
+    rest = rest.substr(digits);
+    if (rest == ".restart" || rest == ".restart.rigid")
+      std::remove(platform::path_join(dir, name).c_str());
   }
 }
 

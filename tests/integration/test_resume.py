@@ -230,3 +230,15 @@ def test_checkpoint_errors(lmp, line, msg):
     res = lmp("dimension 2\nregion box block 0 1 0 1 -0.5 0.5\ncreate_box 1 box\nmass 1 1\n"
               + line + "\n", check=False)
     assert res.returncode != 0 and msg in (res.error_message() or ""), res.output[-500:]
+
+
+def test_clear_removes_every_checkpoint_restart(lmp, tmp_path):
+    d = tmp_path / "clear"
+    d.mkdir()
+    for name in ("ck.vars", "ck-100.restart", "ck-100.restart.rigid", "ck-200.restart",
+                 "ck-x.restart", "ck-300.restartx", "other-100.restart"):
+        (d / name).write_text("x")
+    res = lmp("rock/checkpoint clear ck\n", subdir="clear")
+    assert res.returncode == 0
+    assert sorted(p.name for p in d.iterdir() if p.name != "in.deck") == \
+        ["ck-300.restartx", "ck-x.restart", "other-100.restart"]
