@@ -33,13 +33,14 @@ import bond as B    # noqa: E402  (specimen, material, command line and log pars
 RESULTS = ROOT / "bench" / "results"
 
 
-def run(size, steps, dt, ranks, log):
-    """One run of in.bond.ours; returns bond.parse_log's dict plus the peak RSS (bytes) and the
-    LAMMPS memory estimate (bytes per rank, max)."""
-    deck = B.DECKS / "in.bond.ours"
+def run(size, steps, dt, ranks, log, deck="in.bond.ours", **extra):
+    """One run of a bench deck (in.bond.ours: intact); returns bond.parse_log's dict plus the
+    peak RSS (bytes) and the LAMMPS memory estimate (bytes per rank, max)."""
+    deck = B.DECKS / deck
     variables = {"deckdir": str(B.DECKS), "n": size, "d": B.D, "rho": B.RHO, "T": B.temperature(),
                  "vseed": B.VSEED, "dt": dt, "steps": steps, "mu": B.MU, "strength": B.STRENGTH,
                  "ec": B.EC, "kratio": B.KRATIO}
+    variables.update(extra)
     cmd = B.lmp_cmd(ranks) + ["-in", str(deck), "-log", str(log), "-screen", "none", "-nocite"]
     for k, v in variables.items():
         cmd += ["-var", k, repr(v) if isinstance(v, float) else str(v)]
@@ -65,11 +66,33 @@ def run(size, steps, dt, ranks, log):
     return r
 
 
+def fracture(a, dt):
+    """The full-size specimen stretched along x until bonds fail, 1 rank (in.scale.fracture):
+    strain to failure about sigma_c / E = 0.005, reached in about 2/3 of the steps."""
+    steps = a.fracture_steps or 300
+    fdt = 0.8 / B.DT_FACTOR * dt
+    erate = 0.0075 / (steps * fdt)
+    log = RESULTS / "scale-fracture-np1.log"
+    rf = run(a.size, steps, fdt, 1, log, deck="in.scale.fracture", erate=erate, sigc=6.8e6)
+    m = re.search(r"^BENCH cracks (\S+)", log.read_text(), re.M)
+    return {"disks": rf["atoms"], "steps": rf["steps"], "timestep_s": fdt, "erate_per_s": erate,
+            "bonds_initial": rf["bonds_initial"], "bonds_final": rf["bonds_final"],
+            "cracks": int(float(m.group(1))) if m else None,
+            "atom_steps_per_s": rf["atom_steps_per_s"], "cpu_use_percent": rf["cpu_use_percent"],
+            "max_rss_bytes": rf["max_rss_bytes"], "loop_time_s": rf["loop_time_s"],
+            "deck": "bench/decks/in.scale.fracture"}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--size", type=int, default=1000, help="disks per side (even; 1000 = 10^6)")
     ap.add_argument("--small", type=int, default=100, help="disks per side of the memory baseline")
     ap.add_argument("--steps", type=int, default=200, help="time steps per run")
+    ap.add_argument("--fracture-steps", type=int, default=0,
+                    help="also a fracturing run of the full size on 1 rank (box stretched along "
+                         "x until bonds fail), this many steps at 0.8 x critical (0 = none)")
+    ap.add_argument("--fracture-only", action="store_true",
+                    help="only the fracturing run, added to the existing --out file")
     ap.add_argument("--out", default=str(RESULTS / "scale.json"))
     a = ap.parse_args()
     if a.size % 2 or a.small % 2 or a.small >= a.size:
@@ -78,6 +101,12 @@ def main():
     mach = B.machine()
     dt = B.DT_FACTOR * B.critical_dt()
     t0 = time.time()
+    if a.fracture_only:
+        out = json.loads(Path(a.out).read_text())
+        out["fracture"] = fracture(a, dt)
+        Path(a.out).write_text(json.dumps(out, indent=2) + "\n")
+        print(json.dumps(out["fracture"], indent=1))
+        return
     small = run(a.small, a.steps, dt, 1, RESULTS / "scale-small-np1.log")
     r1 = run(a.size, a.steps, dt, 1, RESULTS / "scale-np1.log")
     r2 = run(a.size, a.steps, dt, 2, RESULTS / "scale-np2.log")
@@ -120,6 +149,9 @@ def main():
         "date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
         "seconds": time.time() - t0,
     }
+    if a.fracture_steps:
+        out["fracture"] = fracture(a, dt)
+        out["seconds"] = time.time() - t0
     Path(a.out).write_text(json.dumps(out, indent=2) + "\n")
     for k in ("disks", "bonds", "bytes_per_disk", "lammps_estimate_bytes_per_disk",
               "atom_steps_per_s_1rank", "atom_steps_per_s_2rank", "efficiency_2rank",
