@@ -20,7 +20,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 set(PKG ${CMAKE_CURRENT_SOURCE_DIR}/src-package/ROCKDEM)
-file(GLOB ROCKDEM_SOURCES ${PKG}/*.cpp)
+# CONFIGURE_DEPENDS: a checkout that gains a style rebuilds without a manual cmake run
+file(GLOB ROCKDEM_SOURCES CONFIGURE_DEPENDS ${PKG}/*.cpp)
 add_library(rockdemplugin MODULE ${ROCKDEM_SOURCES})
 target_include_directories(rockdemplugin PRIVATE ${PKG} ${LAMMPS_SOURCE_DIR})
 target_link_libraries(rockdemplugin PRIVATE lammps)
@@ -31,7 +32,7 @@ set_target_properties(rockdemplugin PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS
 enable_testing()
 find_package(GTest)
 if(GTest_FOUND)
-  file(GLOB UNIT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tests/unit/*.cpp)
+  file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/unit/*.cpp)
   add_executable(test_physics ${UNIT_SOURCES})
   target_include_directories(test_physics PRIVATE ${PKG})
   target_link_libraries(test_physics PRIVATE GTest::gtest_main)
