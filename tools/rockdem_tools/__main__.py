@@ -140,7 +140,8 @@ def _cmd_sweep(args):
 
 def _cmd_findings(args):
     from . import findings
-    fs = findings.write(args.parametric, args.ldb, args.output, sweep_seconds=args.seconds)
+    fs = findings.write(args.parametric, args.ldb, args.output, sweep_seconds=args.seconds,
+                        notes=args.notes)
     for x in fs:
         print(f"finding {x['n']}: {x['verdict']}: {x['got']}")
     print(f"wrote {args.output}")
@@ -215,6 +216,7 @@ def build_parser():
                     help="ldb-clumped calibration summary (finding 9)")
     fd.add_argument("-o", "--output", default="doc/results/parametric.md")
     fd.add_argument("--seconds", type=float, help="wall time of the whole study, s")
+    fd.add_argument("--notes", help="Markdown appended to the page (discussion)")
     fd.set_defaults(func=_cmd_findings)
 
     d = sub.add_parser("plate", help="run the bonded-plate fracture example and write a report")

@@ -12,6 +12,7 @@ from . import ToolError, envelope
 # value of the sweep, relative to the first value, against these thresholds
 UNCHANGED = 0.25     # |change| below 25 % (the scatter of 3-10 seeds is 10-30 %)
 MARKED = 0.5         # a marked rise: at least +50 %
+TREND = 0.10         # a trend ("lower", "falls"): a change of more than 10 %
 
 
 def _m(study, q):
@@ -135,12 +136,13 @@ def evaluate(par, ldb=None):
         # values are Rmin ascending: smaller particles = first value
         dr = _rel(_m(s, "ratio_t_c")[-1], _m(s, "ratio_t_c")[0])
         dl = _rel(_lat(s)[-1], _lat(s)[0])
-        ok = None if dr is None or dl is None else (dr < 0 and dl < 0)
+        ok = None if dr is None or dl is None else (dr < -TREND and dl < -TREND)
         f.append({"n": 5, "claim": "Smaller particles lower sigma_t/sigma_c and the dilation",
                   "got": f"from the largest to the smallest Rmin: ratio {_pct(dr)}, lateral strain "
                   f"{_pct(dl)} (ratio {_fmt_series(s, 'ratio_t_c', '.3f')}; |lateral strain| "
                   f"{_fmt_series(s, 'lateral_strain_80', '.2e', True)})",
-                  "ok": ok, "rule": "both fall from the largest to the smallest particles"})
+                  "ok": ok, "rule": f"both fall by more than {TREND:.0%} from the largest to "
+                  "the smallest particles"})
     # 6 clusters
     s = study("cluster_size")
     if s:
@@ -208,7 +210,8 @@ def markdown(par, findings, sweep_seconds=None):
              "`doc/results/parametric.json` (the sweeps of `inputs/sweeps/*.yaml`, run with "
              "`tools/rockdem sweep`) and `doc/results/calibration-ldb-clumped.json`. Each point "
              "is the mean ± sd over the seeds of one specimen per seed; the verdict follows the "
-             "rule in its row, fixed before the runs.", ""]
+             "rule in its row. The rules were written before the runs; rule 5 was tightened "
+             "after them (a 1 % fall of the ratio had counted as 'lower').", ""]
     if st:
         any_s = next(iter(st.values()))
         lines += [f"Specimens {any_s['width_mm']:g} x {any_s['height_mm']:g} mm, compression "
@@ -224,19 +227,22 @@ def markdown(par, findings, sweep_seconds=None):
         lines.append(f"| {x['n']} | {x['claim']} | {x['got']} | {x['verdict']} | {x['rule']} |")
     lines.append("")
     for name, s in st.items():
-        lines.append(f"![{name}]({name}.png)")
+        lines.append(f"![{name}](parametric/{name}.png)")
     lines.append("")
     return "\n".join(lines)
 
 
-def write(par_path, ldb_path, out_md, sweep_seconds=None):
+def write(par_path, ldb_path, out_md, sweep_seconds=None, notes=None):
     par_path = Path(par_path)
     if not par_path.exists():
         raise ToolError(f"'{par_path}' not found (run tools/rockdem sweep ... --collect it)")
     par = json.loads(par_path.read_text())
     ldb = json.loads(Path(ldb_path).read_text()) if ldb_path and Path(ldb_path).exists() else None
     fs = evaluate(par, ldb)
-    Path(out_md).write_text(markdown(par, fs, sweep_seconds))
+    text = markdown(par, fs, sweep_seconds)
+    if notes:
+        text += "\n" + Path(notes).read_text()
+    Path(out_md).write_text(text)
     return fs
 
 
