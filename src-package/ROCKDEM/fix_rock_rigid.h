@@ -26,7 +26,8 @@ class FixRockRigid : public FixRigidSmall {
   void compute_forces_and_torques() override;
 
  private:
-  double alpha;
+  double alpha, alpha2;    // all bodies; those whose owning atom is in group2bit
+  int group2bit;
   void damp_bodies();
 };
 
