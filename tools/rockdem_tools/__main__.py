@@ -1,6 +1,7 @@
-"""Command line: python3 -m rockdem_tools {demo,cracks,plot-cracks,derive,report} ..."""
+"""Command line: python3 -m rockdem_tools {demo,cracks,plot-cracks,derive,report,directshear} ..."""
 import argparse
 import json
+import os
 import sys
 
 from . import ToolError, __version__
@@ -119,6 +120,38 @@ def _cmd_calibrate(args):
     return 0
 
 
+def _cmd_directshear(args):
+    from . import directshear as ds
+    out = args.outdir
+    manifest = os.path.join(out, "series.json")
+    if args.analyse_only:
+        if not os.path.exists(manifest):
+            raise ToolError(f"directshear --analyse-only: no {manifest} (run the series first)")
+        doc = json.load(open(manifest))
+        dirs, meta = doc["runs"], doc["meta"]
+    else:
+        sig = [float(s) * 1e6 for s in args.sigmas.split(",")]
+        if any(s <= 0 for s in sig):
+            raise ToolError(f"directshear: normal stresses must be > 0 MPa, got {args.sigmas}")
+        dirs = ds.run_series(args.set, args.width, args.seed, sig, out, args.speed, args.ramp,
+                             args.platen, args.gap, args.jobs, args.np)
+        meta = json.load(open(manifest))["meta"]
+    meta = {"set": meta["set"], "width_mm": meta["width_m"] * 1e3, "disks": meta.get("disks"),
+            "seed": meta["seed"], "platen_speed_m_s": meta["speed_m_s"],
+            "platen_mm": meta["platen_m"] * 1e3, "ranks": meta.get("ranks"),
+            "wall_seconds": meta.get("wall_seconds"),
+            "genesis_seconds": meta.get("genesis_seconds")}
+    s = ds.analyse_series(dirs, out, meta=meta, json_name=args.json_name)
+    print(f"c = {s['c_MPa']:.4g} MPa, phi = {s['phi_deg']:.4g} deg")
+    for r in s["runs"]:
+        print(f"  sigma_n {r['sigma_n_MPa']:7.4g} MPa: peak {r['peak_shear_MPa']:.4g} MPa, "
+              f"dilation at peak {r['dilation_at_peak_mm'] * 1e3:.4g} um, cracks T/S pre "
+              f"{r['tension_cracks_pre_peak']}/{r['shear_cracks_pre_peak']} post "
+              f"{r['tension_cracks_post_peak']}/{r['shear_cracks_post_peak']}")
+    print(f"wrote {out}/report.md, {out}/{args.json_name}")
+    return 0
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="rockdem_tools",
                                 description="ROCKDEM tools: demo run, crack statistics, plots")
@@ -196,6 +229,24 @@ def build_parser():
     r.add_argument("-o", "--outdir", required=True, help="output folder")
     r.add_argument("--json-name", default="summary.json", help="summary file name")
     r.set_defaults(func=_cmd_report)
+    ds = sub.add_parser("directshear", help="direct shear box series: genesis, one run per "
+                        "normal stress, envelope, crack stages, report")
+    ds.add_argument("--set", default="sulfaset-clumped", help="parameter set")
+    ds.add_argument("--width", type=float, default=0.0508, help="specimen width W, m (0.0508)")
+    ds.add_argument("--seed", type=int, default=1, help="seed (1)")
+    ds.add_argument("--sigmas", default="0.001,0.1,0.5,1.0,1.5,1.85,2.1",
+                    help="normal stresses, MPa (lab-tests.md section 3)")
+    ds.add_argument("--speed", type=float, default=0.1, help="final lower-box speed, m/s")
+    ds.add_argument("--ramp", type=int, default=1000, help="velocity ramp, steps (1000)")
+    ds.add_argument("--platen", type=float, default=5e-3, help="platen thickness, m (0.005)")
+    ds.add_argument("--gap", type=float, default=None, help="box gap, m (7 mm x W / 50.8 mm)")
+    ds.add_argument("--jobs", type=int, default=2, help="runs side by side (2)")
+    ds.add_argument("--np", type=int, default=1, help="MPI ranks per run (1)")
+    ds.add_argument("--analyse-only", action="store_true",
+                    help="analyse the runs listed in OUTDIR/series.json again")
+    ds.add_argument("--json-name", default="direct-shear.json", help="summary file name")
+    ds.add_argument("-o", "--outdir", default="results/directshear", help="output folder")
+    ds.set_defaults(func=_cmd_directshear)
     return p
 
 

@@ -78,7 +78,8 @@ def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=
             print(f"  [{label}] {time.time() - t0:6.0f} s  step {line.split()[0]}", flush=True)
     rc = proc.wait()
     if rc != 0:
-        err = [l for l in tail if "ERROR" in l]
+        # LAMMPS's own line first (Open MPI may add an ORTE_ERROR_LOG line after it)
+        err = [l for l in tail if l.startswith("ERROR")] or [l for l in tail if "ERROR" in l]
         raise RunError(f"{label}: LAMMPS failed (exit {rc}): "
                        f"{err[-1].strip() if err else ''.join(tail[-5:])}")
     results["seconds"] = time.time() - t0

@@ -1,0 +1,181 @@
+"""Direct shear box (inputs/directshear.lmp, rockdem_tools.directshear) on a small specimen:
+12.7 mm wide (a quarter of the reference's 50.8 mm; gap scaled to 7 mm x 12.7/50.8 = 1.75 mm,
+circle diameter W/5, platen 5 mm as in the reference), about 600 disks. The built geometry,
+the run to the stop rule on 1 and 2 ranks with every output, the normal stress held while
+shearing, the analysis and its contract keys, and bad input."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+from rockdem_tools import directshear as ds
+from rockdem_tools import io as rio
+from rockdem_tools import runner
+
+SET = "sulfaset-clumped"
+W = 0.0127
+PL = 5e-3
+SIGMA_N = 0.5e6
+
+
+@pytest.fixture(scope="module")
+def spec(tmp_path_factory):
+    out = tmp_path_factory.mktemp("ds_spec")
+    path, g = ds.make_specimen(SET, W, 2, out, PL, quiet=True)
+    return path, g
+
+
+def _run(spec, d, np_ranks=1, sigma_n=SIGMA_N, **extra):
+    return ds.run_one(SET, spec[0], sigma_n, d, width=W, np_ranks=np_ranks, quiet=True,
+                      extra=extra or None)
+
+
+@pytest.fixture(scope="module")
+def run1(spec, tmp_path_factory):
+    d = tmp_path_factory.mktemp("ds_run1")
+    return d, _run(spec, d)
+
+
+def test_built_geometry(run1, spec):
+    d, r = run1
+    rmin = runner.read_parameters(SET)["rmin"]
+    gap = 7e-3 * W / 0.0508
+    lip = 0.1 * W
+    x0, x1, y0 = r["x0_m"], r["x1_m"], r["y0_m"]
+    ypl, ytop = r["platen_bottom_m"], r["platen_top_m"]
+    assert r["width_m"] == pytest.approx(x1 - x0, abs=1e-12)
+    assert r["width_m"] == pytest.approx(W, rel=0.01)
+    # platen: the top 5 mm; the gap: 7 mm scaled, centred at mid-height below the platen
+    assert ytop - ypl == pytest.approx(PL, rel=1e-9)
+    assert r["gap_hi_m"] - r["gap_lo_m"] == pytest.approx(gap, rel=1e-9)
+    ym = 0.5 * (y0 + ypl)
+    assert 0.5 * (r["gap_lo_m"] + r["gap_hi_m"]) == pytest.approx(ym, abs=1e-12)
+    assert r["specimen_height_m"] == pytest.approx(W, rel=0.01)
+    # walls as built (create_shear_wall): lower box from its left lip, upper-left from above
+    # the platen down to the gap, upper-right from its right lip
+    assert (r["wall_low_first_x_m"], r["wall_low_first_y_m"]) == \
+        pytest.approx((x0 - lip, ym - gap / 2), abs=1e-12)
+    assert (r["wall_upl_first_x_m"], r["wall_upl_first_y_m"]) == \
+        pytest.approx((x0, ytop + PL), abs=1e-12)
+    assert (r["wall_upr_first_x_m"], r["wall_upr_first_y_m"]) == \
+        pytest.approx((x1 + lip, ym + gap / 2), abs=1e-12)
+    # the centre circle: diameter W/5 at the centre of the specimen below the platen
+    assert r["circle_r_m"] == pytest.approx(W / 10, rel=1e-9)
+    assert (r["circle_x_m"], r["circle_y_m"]) == pytest.approx((0.5 * (x0 + x1), ym), abs=1e-12)
+    # the disks at step 0: platen = one molecule id, interface layer = type 2 without bonds
+    snap = rio.read_dump(d / "dump.particles")[0]
+    assert snap.step == 0
+    a = snap.atoms
+    inpl = a["y"] > ypl
+    assert inpl.sum() == r["platen_disks"] > 20
+    assert len(np.unique(a["mol"][inpl])) == 1
+    assert not np.any(a["mol"][~inpl] == a["mol"][inpl][0])
+    band = np.abs(a["y"] - ypl) < 1.25 * rmin
+    assert band.sum() == r["interface_disks"] > 5
+    assert np.all(a["type"][band] == 2) and np.all(a["type"][~band] == 1)
+    assert np.all(a["c_nb"][band] == 0) and np.all(a["c_nb"][inpl] == 0)
+    assert np.mean(a["c_nb"][~inpl & ~band]) > 1.5
+
+
+def test_runs_to_stop_rule_with_every_output(run1):
+    d, r = run1
+    for f in ("log.lammps", "timeseries.txt", "cracks.txt", "dump.particles", "peak.dump",
+              "final.dump", "clumps.rigid"):
+        assert (d / f).exists() and (d / f).stat().st_size > 0, f
+    assert r["stopped_by"] == "rule"
+    assert r["final_shear_stress_MPa"] < 0.7 * r["peak_shear_MPa"]
+    assert r["final_shear_disp_mm"] > 2 * r["shear_disp_at_peak_mm"] > 0
+    assert r["peak_shear_MPa"] > SIGMA_N * 1e-6
+    assert r["cracks_total"] > 0 and r["dilation_at_peak_mm"] > 0
+    ser = rio.read_series(d / "timeseries.txt")
+    for c in ("shear_disp_mm", "shear_stress_MPa", "normal_stress_MPa", "normal_applied_MPa",
+              "dilation_mm", "cracks_total", "cracks_tension", "cracks_shear", "circle_sxx_MPa",
+              "circle_syy_MPa", "circle_sxy_MPa", "circle_s1_MPa", "circle_s3_MPa",
+              "circle_angle_deg", "box_normal_stress_MPa"):
+        assert c in ser and np.all(np.isfinite(ser[c])), c
+    log = (d / "log.lammps").read_text()
+    assert "v_shear_stress_MPa" in log and "v_dilation_mm" in log    # named thermo columns
+    # the lower box reaches v in 10 stages over 1000 steps
+    sh = ser["step"] > r["shear_start_step"]
+    v = ser["lowbox_vx"][sh]
+    k = ser["step"][sh] - r["shear_start_step"]
+    assert v[k <= 100] == pytest.approx(0.01)
+    assert np.all(v[k > 1000] == pytest.approx(0.1))
+    assert len(np.unique(np.round(v[k <= 1000], 6))) == 10
+
+
+def test_normal_stress_held_while_shearing(run1):
+    """The applied normal stress is the target exactly; the stress the platen's contacts
+    carry (what the specimen gets) has a mean within 2 % of it up to the peak and over the
+    whole shear. Its fluctuations during crack bursts are larger; they are printed and
+    reported (doc/results/direct-shear.md), not asserted."""
+    d, r = run1
+    res, ser, _, _ = ds.analyse_run(d)
+    raw = ds.shear_phase(rio.read_series(d / "timeseries.txt"), r["shear_start_step"])
+    assert raw["normal_applied_MPa"] == pytest.approx(SIGMA_N * 1e-6, rel=1e-9)
+    print(f"normal stress: mean dev to peak {res['normal_stress_mean_rel_dev_to_peak']:.4f}, "
+          f"all {res['normal_stress_mean_rel_dev']:.4f}, rms {res['normal_stress_rms_rel_dev']:.4f}, "
+          f"chunk max to peak {res['normal_stress_chunk_max_rel_dev_to_peak']:.4f}")
+    assert res["normal_stress_mean_rel_dev_to_peak"] < 0.02
+    assert res["normal_stress_mean_rel_dev"] < 0.02
+
+
+def test_analysis_contract(run1, tmp_path):
+    d, r = run1
+    s = ds.analyse_series([d], tmp_path, meta={"set": SET})
+    doc = json.loads((tmp_path / "direct-shear.json").read_text())
+    assert {"c_MPa", "phi_deg", "runs"} <= set(doc)
+    run = doc["runs"][0]
+    for k in ds.CONTRACT_RUN_KEYS:
+        assert k in run, k
+    assert set(run["fracture_sets_deg"]) == set("ABCD")
+    assert all(len(v) == 3 for v in run["fracture_sets_deg"].values())
+    assert set(run["sigma1_angle_deg"]) == set("ABCD")
+    st = run["stage_steps"]
+    assert st["A"] <= st["B"] <= st["C"] <= st["D"]
+    # counts split at the peak add up to the cracks formed while shearing
+    n = run["tension_cracks_pre_peak"] + run["shear_cracks_pre_peak"] + \
+        run["tension_cracks_post_peak"] + run["shear_cracks_post_peak"]
+    assert n == r["cracks_total"] - run["cracks_before_shear"]
+    for f in ("report.md", "shear_dilation.png", "cracks_circle.png"):
+        assert (tmp_path / f).exists(), f
+    assert any(p.name.endswith("_roses.png") for p in tmp_path.iterdir())
+    assert s["runs"][0]["peak_shear_MPa"] >= r["peak_shear_MPa"] - 1e-12
+
+
+def test_two_ranks(spec, run1, tmp_path):
+    r2 = _run(spec, tmp_path, np_ranks=2)
+    d, r1 = run1
+    for f in ("timeseries.txt", "cracks.txt", "dump.particles", "final.dump"):
+        assert (tmp_path / f).exists() and (tmp_path / f).stat().st_size > 0, f
+    assert r2["stopped_by"] == "rule"
+    assert r2["disks"] == r1["disks"] and r2["platen_disks"] == r1["platen_disks"]
+    # the same specimen and control: before cracking the runs agree to round-off, after it
+    # the failure path may differ; the peaks must still be close
+    assert r2["peak_shear_MPa"] == pytest.approx(r1["peak_shear_MPa"], rel=0.15)
+    print(f"peak 1 rank {r1['peak_shear_MPa']:.4f}, 2 ranks {r2['peak_shear_MPa']:.4f} MPa")
+
+
+def test_envelope_and_stage_points():
+    c, phi, r2 = ds.fit_envelope([0.1, 0.5, 1.0, 2.0], [1.1 + 0.1 * math.tan(math.radians(40)),
+                                                        1.1 + 0.5 * math.tan(math.radians(40)),
+                                                        1.1 + 1.0 * math.tan(math.radians(40)),
+                                                        1.1 + 2.0 * math.tan(math.radians(40))])
+    assert (c, phi, r2) == pytest.approx((1.1, 40.0, 1.0))
+    steps = np.arange(0, 1000, 100)
+    tau = np.array([0, 1, 2, 9.5, 10, 9.8, 8, 6, 5, 4.5])
+    pts, kp = ds.stage_points(steps, tau)
+    assert pts == {"A": 300, "B": 400, "C": 600, "D": 900} and kp == 4
+    with pytest.raises(Exception, match="two or more"):
+        ds.fit_envelope([1.0], [2.0])
+
+
+def test_bad_input_is_a_clear_error(tmp_path, spec):
+    with pytest.raises(runner.RunError, match="Cannot open input script .*granite-x.lmp"):
+        ds.run_one("granite-x", spec[0], SIGMA_N, tmp_path / "a", width=W, quiet=True)
+    for bad in ("-1e6", "0"):
+        with pytest.raises(runner.RunError, match=f"sigma_n = {bad} Pa must be > 0"):
+            ds.run_one(SET, spec[0], bad, tmp_path / "b", width=W, quiet=True)
+    with pytest.raises(runner.RunError, match="v = -0.1 m/s must be > 0"):
+        ds.run_one(SET, spec[0], SIGMA_N, tmp_path / "c", width=W, speed=-0.1, quiet=True)
