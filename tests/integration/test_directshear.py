@@ -174,8 +174,9 @@ def test_envelope_and_stage_points():
 def test_bad_input_is_a_clear_error(tmp_path, spec):
     with pytest.raises(runner.RunError, match="Cannot open input script .*granite-x.lmp"):
         ds.run_one("granite-x", spec[0], SIGMA_N, tmp_path / "a", width=W, quiet=True)
-    for bad in ("-1e6", "0"):
-        with pytest.raises(runner.RunError, match=f"sigma_n = {bad} Pa must be > 0"):
+    for bad in (-1e6, 0.0):
+        with pytest.raises(runner.RunError,
+                           match=rf"ERROR: directshear: sigma_n = {bad} Pa must be > 0"):
             ds.run_one(SET, spec[0], bad, tmp_path / "b", width=W, quiet=True)
     with pytest.raises(runner.RunError, match="v = -0.1 m/s must be > 0"):
         ds.run_one(SET, spec[0], SIGMA_N, tmp_path / "c", width=W, speed=-0.1, quiet=True)
