@@ -55,11 +55,17 @@ def test_built_geometry(run1, spec):
     # walls as built (create_shear_wall): lower box from its left lip, upper-left from above
     # the platen down to the gap, upper-right from its right lip
     assert (r["wall_low_first_x_m"], r["wall_low_first_y_m"]) == \
-        pytest.approx((x0 - lip, ym - gap / 2), abs=1e-12)
+        pytest.approx((r["lower_x0_m"] - lip, ym - gap / 2), abs=1e-12)
     assert (r["wall_upl_first_x_m"], r["wall_upl_first_y_m"]) == \
-        pytest.approx((x0, ytop + PL), abs=1e-12)
+        pytest.approx((r["upper_x0_m"], ytop + PL), abs=1e-12)
     assert (r["wall_upr_first_x_m"], r["wall_upr_first_y_m"]) == \
-        pytest.approx((x1 + lip, ym + gap / 2), abs=1e-12)
+        pytest.approx((r["upper_x1_m"] + lip, ym + gap / 2), abs=1e-12)
+    # each side touches the outermost disk of its half: within a disk radius of the extremes
+    rmax = 1.5 * rmin
+    for k in ("lower_x0_m", "upper_x0_m"):
+        assert x0 <= r[k] < x0 + rmax, k
+    for k in ("lower_x1_m", "upper_x1_m"):
+        assert x1 - rmax < r[k] <= x1, k
     # the centre circle: diameter W/5 at the centre of the specimen below the platen
     assert r["circle_r_m"] == pytest.approx(W / 10, rel=1e-9)
     assert (r["circle_x_m"], r["circle_y_m"]) == pytest.approx((0.5 * (x0 + x1), ym), abs=1e-12)

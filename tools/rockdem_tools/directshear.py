@@ -137,6 +137,17 @@ def _at(series, step, col):
     return float(series[col][k])
 
 
+def wall_seconds(log_path):
+    """The 'Total wall time: H:MM:SS' of a LAMMPS log (None if absent)."""
+    sec = None
+    with open(log_path, errors="replace") as f:
+        for line in f:
+            if line.startswith("Total wall time:"):
+                h, m, s_ = (int(v) for v in line.split()[-1].split(":"))
+                sec = 3600 * h + 60 * m + s_
+    return sec
+
+
 def _set_means(cr):
     fs = ck.fracture_sets(cr)
     return [fs[n]["mean_deg"] for n in SET_NAMES], fs
@@ -205,7 +216,7 @@ def analyse_run(run_dir, pre=DEFAULT_PRE, post=DEFAULT_POST):
         "steps": res.get("steps"),
         "disks": res.get("disks"),
         "width_mm": res.get("width_m", float("nan")) * 1e3,
-        "seconds": res.get("seconds"),
+        "seconds": wall_seconds(d / "log.lammps"),
         "dir": str(d),
     }
     return out, ser, cr_shear, ranges
