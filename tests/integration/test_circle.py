@@ -286,18 +286,22 @@ compute bad all rock/circle {args}
     assert msg is not None and "rock/circle" in msg and message in msg, res.output[-800:]
 
 
-def test_circle_stress_equals_servo_wall_stress(lmp, monkeypatch):
-    """A bonded hexagonal block compressed between platens with servo side walls (fix rock/wall):
-    in the interior the circle stresses equal the wall stresses (wall force over the block's
-    lattice width NX a, or height NY h) within 3 %."""
-    import math
+def servo_block(monkeypatch):
+    """test_wall's servo-confined hexagonal block at 24 x 41 disks: (module, a, row height h,
+    lattice width W, height H)."""
     import test_wall as tw
     monkeypatch.setattr(tw, "NXS", 24)
     monkeypatch.setattr(tw, "NYS", 41)
     a = tw.A
     h = a * math.sqrt(3) / 2
-    W = (tw.NXS - 0.5) * a
-    H = (tw.NYS - 1) * h
+    return tw, a, h, (tw.NXS - 0.5) * a, (tw.NYS - 1) * h
+
+
+def test_circle_stress_equals_servo_wall_stress(lmp, monkeypatch):
+    """A bonded hexagonal block compressed between platens with servo side walls (fix rock/wall):
+    in the interior the circle stresses equal the wall stresses (wall force over the block's
+    lattice width NX a, or height NY h) within 3 %."""
+    tw, a, h, W, H = servo_block(monkeypatch)
     spots = ((0.5, 0.5), (0.4, 0.35), (0.6, 0.65))
     circles = " ".join(f"{W * fx} {H * fy} {0.25 * W}" for fx, fy in spots)
     deck = tw.confined_specimen(steps=8000, extra=f"compute circ all rock/circle {circles}\n")
@@ -328,14 +332,7 @@ def test_rigid_clump_circle_stress_in_a_servo_confined_block(lmp, monkeypatch):
       load runs diagonally (on a line sigma_yy goes from 1.10 to 0.84 of the mean), so single
       interior circles read 4-6 % above the wall stress where the first test reads 1.2 %;
     - taking the members as free disks misses the rigid bodies' internal forces: > 10 % off."""
-    import math
-    import test_wall as tw
-    monkeypatch.setattr(tw, "NXS", 24)
-    monkeypatch.setattr(tw, "NYS", 41)
-    a = tw.A
-    h = a * math.sqrt(3) / 2
-    W = (tw.NXS - 0.5) * a
-    H = (tw.NYS - 1) * h
+    tw, a, h, W, H = servo_block(monkeypatch)
     spots = ((0.5, 0.5), (0.4, 0.35), (0.6, 0.65))
     big = 2 * H
     circles = " ".join(f"{W * fx} {H * fy} {0.25 * W}" for fx, fy in spots) + f" {W / 2} {H / 2} {big}"

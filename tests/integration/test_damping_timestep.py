@@ -106,10 +106,10 @@ def test_timestep_above_safe_step_is_warned(lmp, factor, warned):
     assert ("WARNING: Fix rock/timestep: timestep" in res.output) == warned
 
 
-def clump_dt_deck(gap, np_ranks=1):
+def clump_dt_deck(gap, newton="on"):
     """A rigid two-disk clump (disks 1, 2 at x = 0, 2R) bonded by disk 2 to a free disk 3
     at 4R + gap; rock/timestep on the clump alone (ts) and on all disks (tsall)."""
-    return header() + f"""
+    return header(newton=newton) + f"""
 region box block {-5 * R} {10 * R} {-5 * R} {5 * R} -0.5 0.5 units box
 create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
 create_atoms 1 single 0.0 0.0 0.0 units box
@@ -144,8 +144,9 @@ def test_critical_timestep_of_a_rigid_clump(lmp):
     external bond's translational stiffness and its rotational stiffness about the centroid
     kn I + ks A (2R + gap/2)^2 (the bond's normal passes through the centroid), not per disk."""
     gap = 1e-3 * R
-    for np_ranks in (1, 2):
-        th = lmp(clump_dt_deck(gap), np_ranks=np_ranks, subdir=f"clump{np_ranks}").thermo()
+    for np_ranks, newton in ((1, "on"), (2, "on"), (2, "off")):
+        th = lmp(clump_dt_deck(gap, newton), np_ranks=np_ranks,
+                 subdir=f"clump{np_ranks}{newton}").thermo()
         kn_a = 1.4e9
         ks_a = kn_a / 2.5
         kbend = 1.4e9 / (2 * R) * (2.0 / 3.0) * R ** 3

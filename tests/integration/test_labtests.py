@@ -161,6 +161,13 @@ def test_compression_stops_by_its_rule_and_values_are_ordered(tests_done):
     assert dr["sigma_t_MPa"] < du["peak_MPa"]
     assert db["peak_MPa"] > du["peak_MPa"], "confined peak above the unconfined one"
     assert du["E_GPa"] > 0
+    # stop rules: cracks formed after the peak (not an elastic seating transient), and the
+    # Brazilian stopped only once D/(4 Rmax) cracks had formed (not at a local break)
+    assert s["cracks_total"][-1] > s["cracks_total"][du["peak_index"]]
+    bs = br["series"]
+    need = tests_done["braz"][1]["split_cracks_required"]
+    assert need == math.floor(dr["diameter_m"] / (4 * 0.25e-3 * 1.5)) + 1    # Rmax = 1.5 Rmin
+    assert bs["cracks_total"][-1] >= need
 
 
 def test_compression_on_two_ranks(specimen, tmp_path):
@@ -173,6 +180,50 @@ def test_compression_on_two_ranks(specimen, tmp_path):
     t = report.load_test("compression", tmp_path / "timeseries.txt", log=tmp_path / "log.lammps")
     assert t["derived"]["peak_MPa"] > 0 and (tmp_path / "cracks.txt").exists()
     assert r["steps"] > 0
+
+
+@pytest.mark.parametrize("var, value, message", [
+    ("clumps", "rigid", "clumps = rigid must be auto, yes, no or cluster"),
+    ("cluster_factor", "0", "cluster_factor = 0 must be > 0"),
+])
+def test_genesis_bad_switches_are_clear_errors(tmp_path, var, value, message):
+    with pytest.raises(runner.RunError, match=re.escape(message)):
+        runner.run_deck("genesis.lmp", {"set": "sulfaset-clumped", "W": W, "H": H, "seed": 1,
+                                        "out": tmp_path, var: value}, tmp_path, quiet=True)
+    with pytest.raises(runner.RunError, match="needs a stamp radius"):
+        runner.run_deck("genesis.lmp", {"set": "ldb-parametric", "W": W, "H": H, "seed": 1,
+                                        "out": tmp_path, "clumps": "yes"}, tmp_path, quiet=True)
+
+
+def test_cluster_genesis(tmp_path):
+    """-var clumps cluster: bonds inside a cluster are type 2, bonds between clusters (and free
+    disks) type 1; every touching pair inside a cluster is bonded; no rigid-clump file."""
+    r = runner.run_deck("genesis.lmp", {"set": "ldb-parametric", "W": 0.012, "H": 0.024,
+                                        "seed": 2, "out": tmp_path, "clumps": "cluster",
+                                        "p_clump_rad": 1.0e-3}, tmp_path, "genesis.log",
+                        quiet=True)
+    assert r["clumps"] == "cluster"
+    assert not (tmp_path / "clumps.rigid").exists()
+    lines = (tmp_path / "specimen.data").read_text().splitlines()
+    mols = {}
+    k = lines.index("Atoms # hybrid")
+    for line in lines[k + 2:]:
+        p = line.split()
+        if not p:
+            break
+        mols[int(p[0])] = int(p[7])
+    k = lines.index("Bonds")
+    types = {1: 0, 2: 0}
+    for line in lines[k + 2:]:
+        p = line.split()
+        if len(p) < 4:
+            break
+        t, i, j = int(p[1]), int(p[2]), int(p[3])
+        types[t] += 1
+        assert (mols[i] == mols[j]) == (t == 2), f"bond {i}-{j} of type {t}"
+    assert types[2] > 0 and types[1] > types[2]
+    log = (tmp_path / "genesis.log").read_text()
+    assert "run the test decks with -var clumped_spec no" in log
 
 
 def test_unknown_parameter_set_is_a_clear_error(tmp_path):

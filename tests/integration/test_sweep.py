@@ -109,6 +109,11 @@ def test_sweep_killed_and_resumed(lmp, tmp_path):
         d = r["derived"]
         assert d["sigma_c_MPa"] > 0 and d["sigma_t_MPa"] > 0
         assert d["ratio_t_c"] == pytest.approx(d["sigma_t_MPa"] / d["sigma_c_MPa"])
+    # the friction of the test decks is the swept one (pair_coeff re-issued on the specimen)
+    for r in recs:
+        for t in r["tests"].values():
+            log = Path(t["dir"], "log.lammps").read_text()
+            assert f"pair_coeff * * 49e9 1.0 {r['value']}\n" in log
     # every crack file of a resumed test is whole: the test that was cut off was rerun from
     # its start, not appended to
     for r in recs:
