@@ -17,7 +17,8 @@ Numbers come from LAMMPS's own timing: atom-steps/s = atoms * steps / loop time;
 ns per bond = Bond-section time (average over ranks) * ranks / (bonds * steps) * 1e9, i.e.
 core-nanoseconds per bond per step (on 1 rank simply Bond time / (bonds * steps)).
 
-Run it with `tools/rockdem bench bond` (options: --size N, --steps N, --repeat N).
+Run it with `tools/rockdem bench bond` (options: --size N, --steps N, --repeat N; on a shared machine use --repeat 3: the
+fastest of each case counts, as one vCPU is often slowed by the host).
 Writes bench/results/bond.json and the LAMMPS logs bench/results/bond-*.log.
 """
 import argparse
@@ -44,6 +45,8 @@ KRATIO = 2.5         # kn/ks of bonds and contacts
 MU = 0.5             # contact friction
 LAMBDA = 1.0         # bond radius multiplier (the ours deck uses 1.0)
 STRENGTH = 1e20      # bond strengths (Pa for ours, N and N m for upstream): nothing breaks
+RATIO_MIN = 4.0      # speed over upstream on 1 rank (issue 9)
+EFFICIENCY_MIN = 0.9  # 2-rank parallel efficiency (issue 9, at 10^5 disks)
 V_RMS = 1e-3         # rms of each initial velocity component (m/s)
 VSEED = 48271
 DT_FACTOR = 0.2      # timestep = DT_FACTOR x critical step
@@ -296,7 +299,8 @@ def main():
             "ours_efficiency": o2["atom_steps_per_s"] / (2 * o1["atom_steps_per_s"]),
             "upstream_efficiency": u2["atom_steps_per_s"] / (2 * u1["atom_steps_per_s"]),
         },
-        "targets": {"ratio_min": 3.0, "efficiency_min": 0.85},
+        # issue 9 raised the foundation's 3 and 85 % to these
+        "targets": {"ratio_min": RATIO_MIN, "efficiency_min": EFFICIENCY_MIN},
         "bonds_intact": all(r["bonds_final"] == r["bonds_initial"] for r in runs.values()),
         "checks_passed": not problems,
         "problems": problems,
@@ -330,7 +334,7 @@ def main():
     print(f"{'':22s}{'ours':>12s}{'upstream':>12s}{'ratio':>9s}")
     print(f"{'1 rank  M atom-steps/s':22s}{o1['atom_steps_per_s'] / 1e6:12.3f}"
           f"{u1['atom_steps_per_s'] / 1e6:12.3f}{result['ratio']:9.2f}  "
-          f"(target >= 3: {ok(result['ratio'] >= 3)})")
+          f"(target >= {RATIO_MIN:g}: {ok(result['ratio'] >= RATIO_MIN)})")
     print(f"{'1 rank  ns/bond':22s}{o1['ns_per_bond']:12.1f}{u1['ns_per_bond']:12.1f}"
           f"{u1['ns_per_bond'] / o1['ns_per_bond']:9.2f}x faster")
     print(f"{'2 ranks M atom-steps/s':22s}{o2['atom_steps_per_s'] / 1e6:12.3f}"
@@ -338,7 +342,7 @@ def main():
     print(f"{'2 ranks ns/bond':22s}{o2['ns_per_bond']:12.1f}{u2['ns_per_bond']:12.1f}")
     print(f"{'2-rank efficiency':22s}{100 * r2['ours_efficiency']:11.1f}%"
           f"{100 * r2['upstream_efficiency']:11.1f}%  "
-          f"(target >= 85 %: {ok(r2['ours_efficiency'] >= 0.85)})")
+          f"(target >= {100 * EFFICIENCY_MIN:g} %: {ok(r2['ours_efficiency'] >= EFFICIENCY_MIN)})")
     print("1-rank breakdown (s):  " + "  ".join(
         f"{s} {o1['sections_s'][s]['avg']:.2f}/{u1['sections_s'][s]['avg']:.2f}"
         for s in ("Pair", "Bond", "Modify", "Comm") if s in o1["sections_s"]) + "  (ours/upstream)")

@@ -1,12 +1,14 @@
 /* ----------------------------------------------------------------------
    ROCKDEM package for LAMMPS: rock/bonds command.
 
-   rock/bonds group1 group2 btype gap G [clumps yes/no]
+   rock/bonds group1 group2 btype gap G [clumps yes/no] [balance yes/no]
 
    Bonds every pair of disks (one in each group) whose surface gap r - R1 - R2 is below G
    (model.md section 9, step 5: "a small fraction of Rmin"), unless the two are already
    bonded or, with clumps yes (the default when atoms carry molecule IDs), belong to one
-   clump (same molecule ID > 0). Unlike create_bonds many, the criterion is the gap between
+   clump (same molecule ID > 0). With balance yes (newton_bond on) a bond is stored on the disk
+   from which it points into the upper half plane, not on the lower tag, so each disk stores
+   about half its bonds (3 on a hex lattice) and extra/bond/per/atom can be halved. Unlike create_bonds many, the criterion is the gap between
    surfaces, so disks of any radii are treated alike, and it runs with any special weights.
 ------------------------------------------------------------------------- */
 
@@ -47,6 +49,7 @@ void RockBonds::command(int narg, char **arg)
   const double gap = utils::numeric(FLERR, arg[4], false, lmp);
   if (gap < 0.0) error->all(FLERR, "rock/bonds: gap must be >= 0, got {}", gap);
   int clumps = atom->molecule_flag;
+  int balance = 0;
   int iarg = 5;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "clumps") == 0) {
@@ -55,8 +58,12 @@ void RockBonds::command(int narg, char **arg)
       if (clumps && !atom->molecule_flag)
         error->all(FLERR, "rock/bonds clumps yes needs molecule IDs (atom_style with molecule)");
       iarg += 2;
+    } else if (strcmp(arg[iarg], "balance") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/bonds balance", error);
+      balance = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else {
-      error->all(FLERR, "rock/bonds: unknown keyword '{}' (valid: clumps)", arg[iarg]);
+      error->all(FLERR, "rock/bonds: unknown keyword '{}' (valid: clumps, balance)", arg[iarg]);
     }
   }
   if (!force->pair) error->all(FLERR, "rock/bonds requires a pair style (for the neighbor list)");
@@ -110,7 +117,12 @@ void RockBonds::command(int narg, char **arg)
       for (int k = 0; k < nspecial[i][0]; k++)
         if (special[i][k] == tag[j]) bonded = true;
       if (bonded) continue;
-      if (!newton_bond || tag[i] < tag[j]) {
+      // the owner: the lower tag, or (balance) the end from which the bond points up; both
+      // ranks of a cross-boundary pair see the same signs (a tie dy = 0 is an unshifted y)
+      bool a_owns = true;
+      if (balance)
+        a_owns = dz > 0.0 || (dz == 0.0 && (dy > 0.0 || (dy == 0.0 && dx > 0.0)));
+      if (!newton_bond || ((i == a) == a_owns)) {
         if (num_bond[i] == atom->bond_per_atom)
           error->one(FLERR,
                      "rock/bonds: atom {} would exceed {} bonds per atom; raise extra/bond/per/atom",

@@ -94,3 +94,72 @@ def test_bad_gap(lmp):
     assert "rock/bonds: gap must be >= 0, got -1" in res.error_message()
     res = lmp(deck(0.9 * A), check=False, subdir="skin")
     assert "exceeds the neighbor skin" in res.error_message()
+
+
+def periodic_hex_deck(balance, slots, newton="on", steps=0):
+    """A periodic 12 x 12 hexagonal packing of just-touching disks, every contact bonded."""
+    n = 12
+    d = header(newton=newton, boundary="p p p") + f"""
+lattice hex {A}
+region box block 0 {n} 0 {n // 2} -0.5 0.5
+create_box 1 box bond/types 1 extra/bond/per/atom {slots} extra/special/per/atom 6
+create_atoms 1 box
+set type 1 diameter {A}
+set type 1 density/disc 2650
+velocity all create 1e16 4871 dist gaussian mom yes rot no loop geom
+pair_style rock/contact
+pair_coeff * * 1.4e9 2.5 0.5
+bond_style rock/pbond
+bond_coeff 1 1.4e9 2.5 1.0 1e20 0 1e20 0
+neighbor {0.3 * A} bin
+rock/bonds all all 1 gap {0.1 * A} balance {balance}
+fix nve all nve/sphere disc
+fix 2d all enforce2d
+timestep 1e-7
+thermo_style custom step ke
+thermo_modify format float %.15g
+run {steps}
+write_data out.data
+"""
+    return d
+
+
+def owners(path):
+    """Bonds per owning disk: write_data lists a bond under the disk that stores it."""
+    lines = open(path).read().splitlines()
+    k = lines.index("Bonds")
+    count = {}
+    for line in lines[k + 2:]:
+        p = line.split()
+        if len(p) < 4:
+            break
+        count[int(p[2])] = count.get(int(p[2]), 0) + 1
+    return count
+
+
+def last_ke(res):
+    return float(res.thermo()["KinEng"][-1])
+
+
+@pytest.mark.parametrize("np_ranks", [1, 2])
+def test_balance_stores_three_bonds_per_disk(lmp, np_ranks):
+    # lower-tag ownership: the lowest IDs of a periodic lattice own all 6 of their bonds
+    lower = lmp(periodic_hex_deck("no", 6), np_ranks=np_ranks, subdir="lower")
+    assert max(owners(lower.dir / "out.data").values()) == 6
+    short = lmp(periodic_hex_deck("no", 3), np_ranks=np_ranks, subdir="short", check=False)
+    assert "exceed 3 bonds per atom" in short.error_message()
+    # balanced: each disk stores exactly its 3 upward bonds, in 3 slots
+    bal = lmp(periodic_hex_deck("yes", 3), np_ranks=np_ranks, subdir="balanced")
+    own = owners(bal.dir / "out.data")
+    assert len(own) == 144 and set(own.values()) == {3}
+    assert read_bonds(bal.dir / "out.data") == read_bonds(lower.dir / "out.data")
+
+
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_balance_leaves_the_dynamics_unchanged(lmp, newton):
+    a = lmp(periodic_hex_deck("no", 6, newton=newton, steps=200), subdir="lower")
+    # newton_bond off stores every bond on both disks: balance changes nothing there
+    slots = 3 if newton == "on" else 6
+    b = lmp(periodic_hex_deck("yes", slots, newton=newton, steps=200), subdir="balanced")
+    assert last_ke(a) == pytest.approx(last_ke(b), rel=1e-9)
+    assert last_ke(a) > 0
