@@ -231,3 +231,55 @@ def test_unknown_parameter_set_is_a_clear_error(tmp_path):
         runner.read_parameters("granite-x")
     with pytest.raises(runner.RunError, match="Cannot open input script .*granite-x.lmp"):
         runner.genesis("granite-x", W, H, 1, tmp_path, quiet=True)
+
+
+def num(log, name):
+    """The value of an equal-style variable as the log echoes it after substitution."""
+    return float(re.search(rf"^variable {name} equal ([-+0-9.eE]+)\s*$", log, re.M).group(1))
+
+
+def jaw_vertices(log, fix):
+    """The vertices of a rock/wall polyline as the deck issued it (echoed in the log)."""
+    line = [l for l in log.splitlines() if l.startswith(f"fix {fix} all rock/wall")][-1]
+    v = line.split("points")[1].split("velocity")[0].split()
+    return np.array([float(x) for x in v]).reshape(-1, 2)
+
+
+@pytest.mark.parametrize("np_ranks", [1, 2])
+def test_brazilian_curved_jaws(specimen, tmp_path, np_ranks):
+    """-var jaws curved: two ISRM jaws, arcs of radius 1.5 D/2 touching the disk at its lowest
+    and highest points, 0.6 D wide; the test runs to its stop rule on 1 and 2 ranks."""
+    out, g = specimen
+    (tmp_path / "clumps.rigid").write_bytes((out / "clumps.rigid").read_bytes())
+    r = runner.run_deck("brazilian.lmp", {"set": "sulfaset-clumped",
+                                          "spec": out / "specimen.restart", "speed": 0.1,
+                                          "jaws": "curved", "out": tmp_path},
+                        tmp_path, np_ranks=np_ranks, quiet=True)
+    assert r["jaws"] == "curved"
+    log = (tmp_path / "log.lammps").read_text()
+    D = r["diameter_m"]
+    xc = num(log, "xc")
+    y0 = num(log, "y0")
+    y1 = num(log, "y1")
+    for fix, yc, lowest in (("bot", y0 + 0.75 * D, True), ("top", y1 - 0.75 * D, False)):
+        v = jaw_vertices(log, fix)
+        assert len(v) == 33
+        assert np.allclose(np.hypot(v[:, 0] - xc, v[:, 1] - yc), 0.75 * D, rtol=1e-9)
+        ext = v[:, 1].min() if lowest else v[:, 1].max()
+        assert ext == pytest.approx(y0 if lowest else y1, abs=1e-12)
+        assert v[:, 0].max() - v[:, 0].min() == pytest.approx(0.6 * D, rel=1e-9)
+        # listed in the flat platen's direction: left to right below, right to left above
+        assert np.all(np.diff(v[:, 0]) > 0) if lowest else np.all(np.diff(v[:, 0]) < 0)
+    t = report.load_test("brazilian", tmp_path / "timeseries.txt", log=tmp_path / "log.lammps")
+    assert math.isfinite(t["derived"]["sigma_t_MPa"]) and t["derived"]["sigma_t_MPa"] > 0
+    assert t["series"]["cracks_total"][-1] >= r["split_cracks_required"]
+
+
+def test_brazilian_bad_jaws_is_a_clear_error(specimen, tmp_path):
+    out, g = specimen
+    with pytest.raises(runner.RunError, match="jaws = round must be flat or curved"):
+        runner.run_deck("brazilian.lmp", {"set": "sulfaset-clumped",
+                                          "spec": out / "specimen.restart", "jaws": "round",
+                                          "out": tmp_path}, tmp_path, quiet=True)
+    with pytest.raises(runner.RunError, match="must be 'flat' or 'curved'"):
+        runner.run_specimen_tests("sulfaset-clumped", 1, W, H, tmp_path, jaws="round")

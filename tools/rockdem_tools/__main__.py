@@ -117,7 +117,8 @@ def _cmd_calibrate(args):
     summary, wall = calibrate.calibrate(args.set, seeds, args.width, args.height, args.outdir,
                                         sigma3s=sig3, speed=args.speed,
                                         braz_speed=args.braz_speed, jobs=args.jobs,
-                                        json_name=args.json_name)
+                                        json_name=args.json_name, jaws=args.jaws,
+                                        resume=args.resume)
     print(f"wrote {args.outdir}/report.md ({wall:.0f} s)")
     return 0
 
@@ -230,6 +231,11 @@ def build_parser():
     cal.add_argument("--speed", type=float, default=0.025,
                      help="total platen speed, m/s (0.025: quasi-static, bench quasistatic)")
     cal.add_argument("--braz-speed", type=float, default=0.05, help="Brazilian speed, m/s")
+    cal.add_argument("--jaws", choices=("flat", "curved"), default="flat",
+                     help="Brazilian platens: flat (the reference) or curved ISRM jaws")
+    cal.add_argument("--resume", action="store_true",
+                     help="keep the specimens and tests a run into the same folder finished with "
+                          "the same arguments (a changed --jaws reruns only the Brazilians)")
     cal.add_argument("--jobs", type=int, default=2, help="runs side by side")
     cal.add_argument("-o", "--outdir", required=True, help="output folder")
     cal.add_argument("--json-name", default=None, help="summary name (calibration-<set>.json)")

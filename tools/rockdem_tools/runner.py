@@ -125,8 +125,10 @@ def compression(pset, spec, sigma3, speed, out, checkpoint=None, **kw):
                     **kw)
 
 
-def brazilian(pset, spec, speed, out, checkpoint=None, **kw):
+def brazilian(pset, spec, speed, out, checkpoint=None, jaws="flat", **kw):
     v = _checkpoint_vars({"set": pset, "spec": spec, "speed": speed, "out": out}, checkpoint)
+    if jaws != "flat":
+        v["jaws"] = jaws
     return run_deck("brazilian.lmp", v, out, label=f"Brazilian {Path(out).name}", **kw)
 
 
@@ -146,12 +148,16 @@ def _store(path, key, results):
 
 
 def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.025,
-                       braz_speed=0.05, jobs=1, quiet=False, resume=True, checkpoint=None):
+                       braz_speed=0.05, jobs=1, quiet=False, resume=True, checkpoint=None,
+                       jaws="flat"):
     """Genesis, then every compression test and the Brazilian on that specimen.
     Returns {'genesis': {...}, 'tests': [{'kind', 'sigma3', 'dir', 'results'}...]}.
     resume: a call killed part way and made again with the same arguments keeps the specimen
     and the finished tests and resumes the others from their checkpoints (resume=False
-    starts every step afresh)."""
+    starts every step afresh). jaws: the Brazilian's platens, flat or curved (ISRM jaws,
+    run in brazilian-curved/)."""
+    if jaws not in ("flat", "curved"):
+        raise RunError(f"jaws = {jaws!r} must be 'flat' or 'curved'")
     out = Path(out)
     spec_dir = out / "specimen"
     spec = spec_dir / "specimen.restart"
@@ -162,12 +168,15 @@ def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), 
         g = genesis(pset, width, height, seed, spec_dir, quiet=quiet)
         _store(spec_dir / "genesis.json", gkey, g)
     jobs_list = [("compression", s3, out / (f"ucs" if s3 == 0 else f"biaxial-{s3 / 1e6:g}MPa"))
-                 for s3 in sigma3s] + [("brazilian", 0.0, out / "brazilian")]
+                 for s3 in sigma3s] + [("brazilian", 0.0,
+                                   out / ("brazilian" if jaws == "flat" else f"brazilian-{jaws}"))]
 
     def one(job):
         kind, s3, d = job
         key = {"genesis": gkey, "kind": kind, "sigma3": s3,
                "speed": speed if kind == "compression" else braz_speed, "checkpoint": checkpoint}
+        if kind == "brazilian" and jaws != "flat":
+            key["jaws"] = jaws    # flat keeps the key of the runs made before jaws existed
         r = _reuse(d / "result.json", key) if resume else None
         if r is None:
             # each test reads the specimen's clumps from its own folder
@@ -181,7 +190,8 @@ def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), 
             if kind == "compression":
                 r = compression(pset, spec, s3, speed, d, quiet=quiet, checkpoint=checkpoint)
             else:
-                r = brazilian(pset, spec, braz_speed, d, quiet=quiet, checkpoint=checkpoint)
+                r = brazilian(pset, spec, braz_speed, d, quiet=quiet, checkpoint=checkpoint,
+                              jaws=jaws)
             _store(d / "result.json", key, r)
         return {"kind": kind, "sigma3": s3, "dir": str(d), "results": r}
 
