@@ -271,6 +271,9 @@ def test_brazilian_curved_jaws(specimen, tmp_path, np_ranks):
         # listed in the flat platen's direction: left to right below, right to left above
         assert np.all(np.diff(v[:, 0]) > 0) if lowest else np.all(np.diff(v[:, 0]) < 0)
     t = report.load_test("brazilian", tmp_path / "timeseries.txt", log=tmp_path / "log.lammps")
+    # the displacement counts from the contact points (0 before the jaws touch)
+    assert abs(t["series"]["displacement"][0]) < 1e-3 * D
+    assert t["derived"]["displacement_at_peak_m"] < 0.05 * D
     assert math.isfinite(t["derived"]["sigma_t_MPa"]) and t["derived"]["sigma_t_MPa"] > 0
     assert t["series"]["cracks_total"][-1] >= r["split_cracks_required"]
 
