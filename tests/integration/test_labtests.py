@@ -234,8 +234,8 @@ def test_unknown_parameter_set_is_a_clear_error(tmp_path):
 
 
 def num(log, name):
-    """The value of an equal-style variable as the log echoes it after substitution."""
-    return float(re.search(rf"^variable {name} equal ([-+0-9.eE]+)\s*$", log, re.M).group(1))
+    """The last value of an equal-style variable as the log echoes it after substitution."""
+    return float(re.findall(rf"^variable {name} equal ([-+0-9.eE]+)\s*$", log, re.M)[-1])
 
 
 def jaw_vertices(log, fix):
@@ -259,20 +259,25 @@ def test_brazilian_curved_jaws(specimen, tmp_path, np_ranks):
     log = (tmp_path / "log.lammps").read_text()
     D = r["diameter_m"]
     xc = num(log, "xc")
-    y0 = num(log, "y0")
-    y1 = num(log, "y1")
-    for fix, yc, lowest in (("bot", y0 + 0.75 * D, True), ("top", y1 - 0.75 * D, False)):
+    y0, y1 = num(log, "y0"), num(log, "y1")
+    # each jaw is placed where it touches its first disk: at or beyond the disk's extreme
+    # point (a disk off the axis can stand proud of the cut circle)
+    ybj, ytj = num(log, "ybj"), num(log, "ytj")
+    assert ybj <= y0 + 1e-12 and ytj >= y1 - 1e-12
+    assert y0 - ybj < 0.05 * D and ytj - y1 < 0.05 * D
+    for fix, yc, lowest in (("bot", ybj + 0.75 * D, True), ("top", ytj - 0.75 * D, False)):
         v = jaw_vertices(log, fix)
         assert len(v) == 33
         assert np.allclose(np.hypot(v[:, 0] - xc, v[:, 1] - yc), 0.75 * D, rtol=1e-9)
         ext = v[:, 1].min() if lowest else v[:, 1].max()
-        assert ext == pytest.approx(y0 if lowest else y1, abs=1e-12)
+        assert ext == pytest.approx(ybj if lowest else ytj, abs=1e-12)
         assert v[:, 0].max() - v[:, 0].min() == pytest.approx(0.6 * D, rel=1e-9)
         # listed in the flat platen's direction: left to right below, right to left above
         assert np.all(np.diff(v[:, 0]) > 0) if lowest else np.all(np.diff(v[:, 0]) < 0)
     t = report.load_test("brazilian", tmp_path / "timeseries.txt", log=tmp_path / "log.lammps")
-    # the displacement counts from the contact points (0 before the jaws touch)
+    # the displacement counts from the first touch, and no disk starts inside a jaw
     assert abs(t["series"]["displacement"][0]) < 1e-3 * D
+    assert t["series"]["force_N_per_m"][0] < 0.05 * t["derived"]["Fmax_N_per_m"]
     assert t["derived"]["displacement_at_peak_m"] < 0.05 * D
     assert math.isfinite(t["derived"]["sigma_t_MPa"]) and t["derived"]["sigma_t_MPa"] > 0
     assert t["series"]["cracks_total"][-1] >= r["split_cracks_required"]
