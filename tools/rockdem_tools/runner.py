@@ -90,13 +90,17 @@ def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=
         if not quiet and re.match(r"\s+\d+\s", line) and time.time() - last > progress_every:
             last = time.time()
             print(f"  [{label}] {time.time() - t0:6.0f} s  step {line.split()[0]}", flush=True)
-    rc = proc.wait()
+    # the child's CPU time next to the wall time: on a shared machine the wall time measures
+    # the load as much as the run (mpirun's figure includes the ranks it waited for)
+    _, status, usage = os.wait4(proc.pid, 0)
+    rc = proc.returncode = os.waitstatus_to_exitcode(status)
     if rc != 0:
         # LAMMPS's own line first (Open MPI may add an ORTE_ERROR_LOG line after it)
         err = [l for l in tail if l.startswith("ERROR")] or [l for l in tail if "ERROR" in l]
         raise RunError(f"{label}: LAMMPS failed (exit {rc}): "
                        f"{err[-1].strip() if err else ''.join(tail[-5:])}")
     results["seconds"] = time.time() - t0
+    results["cpu_seconds"] = usage.ru_utime + usage.ru_stime
     return results
 
 
