@@ -185,6 +185,48 @@ def sweep_resolution(tmp, sizes=RES_SIZES_MM, seeds=RES_SEEDS, jobs=2):
             "strain_rate_per_s": REF_UCS_SPEED / (2 * REF_W_MM * 1e-3)}
 
 
+def plot_resolution(res, path):
+    """Three panels against the disks (log): sigma_c and sigma_t mean +- sd over the seeds, and
+    the CPU seconds of one test; the decks' default size marked."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows = res["sizes"]
+    n = [r["disks"] for r in rows]
+    fig, axs = plt.subplots(1, 3, figsize=(13, 4))
+    for ax, key, label in ((axs[0], "sigma_c", "UCS sigma_c (MPa)"),
+                           (axs[1], "sigma_t", "Brazilian sigma_t (MPa)")):
+        xs = [x for x, r in zip(n, rows) if r[key + "_mean"] is not None]
+        m = [r[key + "_mean"] for r in rows if r[key + "_mean"] is not None]
+        sd = [r[key + "_sd"] or 0.0 for r in rows if r[key + "_mean"] is not None]
+        ax.errorbar(xs, m, yerr=sd, fmt="o-", capsize=4)
+        for x, r in zip(n, rows):
+            if r[key + "_mean"] is not None:
+                ax.annotate(f"{r['seeds']} seed{'s' if r['seeds'] > 1 else ''}",
+                            (x, r[key + "_mean"]), textcoords="offset points", xytext=(5, 5),
+                            fontsize=7)
+        ax.set_ylabel(label)
+    cpu = [r["ucs_cpu_s"] for r in rows]
+    axs[2].plot(n, cpu, "o-", label="UCS")
+    axs[2].plot(n, [r["genesis_cpu_s"] for r in rows], "s--", label="genesis")
+    bz = [(x, r["braz_cpu_s"]) for x, r in zip(n, rows) if r["braz_cpu_s"]]
+    axs[2].plot([b[0] for b in bz], [b[1] for b in bz], "^:", label="Brazilian")
+    axs[2].set_yscale("log")
+    axs[2].set_ylabel("CPU seconds (1 rank)")
+    axs[2].legend()
+    for ax in axs:
+        ax.set_xscale("log")
+        ax.set_xlabel("disks")
+        ax.grid(alpha=0.3)
+        if res["default"]:
+            ax.axvline(res["default"], color="C3", lw=0.8, ls="--")
+    fig.suptitle(f"resolution: {res.get('set', SET)} specimens W x 2W, same strain rate "
+                 f"(dashed: the decks' default size)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def brazilian(spec_dir, out, speed):
     out.mkdir(parents=True, exist_ok=True)
     rigid = spec_dir / "clumps.rigid"
@@ -218,6 +260,7 @@ def main():
             res.update({"set": SET, "seconds": time.time() - t0})
             (RESULTS / "pareto-resolution.json").write_text(json.dumps(res, indent=2) + "\n")
             plot(res, RESULTS / "pareto-resolution.png", xlabel="CPU seconds of one UCS")
+            plot_resolution(res, RESULTS / "pareto-resolution-sizes.png")
             print("resolution", json.dumps({k: res[k] for k in ("values", "error", "wall_s")}),
                   flush=True)
         return
