@@ -10,6 +10,7 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_rock_timestep.h"
+#include "fix_rock_wall.h"
 
 #include "atom.h"
 #include "bond_rock_pbond.h"
@@ -125,6 +126,9 @@ void FixRockTimestep::evaluate(bool report)
     for (int m = 0; m < ROCKDEM::K_NUM; m++) k[i][m] = 0.0;
   if (pair) pair->add_stiffness(k);
   if (bond) bond->add_stiffness(k);
+  // walls are springs too (rock/wall's kn is often 2 Ec): a disk pressed on one is stiffer
+  for (const auto &ifix : modify->get_fix_list())
+    if (auto wall = dynamic_cast<FixRockWall *>(ifix)) wall->add_stiffness(k);
   comm->reverse_comm(this);
 
   // atoms of rigid-body fixes with a molecule ID are clump members: timed as bodies

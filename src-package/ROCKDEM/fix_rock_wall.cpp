@@ -11,6 +11,7 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_rock_wall.h"
+#include "physics/dynamics.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -475,6 +476,31 @@ void FixRockWall::compute_contacts(bool apply, RockForceVisitor *vis)
 void FixRockWall::visit_forces(RockForceVisitor &vis)
 {
   compute_contacts(false, &vis);
+}
+
+/* ----------------------------------------------------------------------
+   a wall contact is a spring pair like a disk contact: normal kn, shear ks at the contact
+   point, which lies a = R - overlap/2 from the centre towards the wall (-n)
+------------------------------------------------------------------------- */
+
+void FixRockWall::add_stiffness(double **k)
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  ROCKDEM::WallTouch touch[MAXC];
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int nt = ROCKDEM::polyline_touches(xv.data(), yv.data(), xv.size(), x[i][0], x[i][1],
+                                             radius[i], touch, MAXC);
+    const Law &c = law[type[i]];
+    for (int m = 0; m < nt; m++) {
+      const double overlap = radius[i] - touch[m].dist;
+      ROCKDEM::add_interaction_stiffness(k[i], c.kn, c.ks, -touch[m].nx, -touch[m].ny,
+                                         radius[i] - 0.5 * overlap, 0.0);
+    }
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -49,6 +49,8 @@ class FixRockWall : public Fix, public RockForceSource {
   double memory_usage() override;
 
   void visit_forces(RockForceVisitor &v) override;
+  // critical-step stiffness sums of the wall contacts of owned atoms (ROCKDEM::StiffnessSum)
+  void add_stiffness(double **k);
   // for load-ratio control: set the servo target (compression positive)
   void set_servo_target(double sigma) { servo_target = sigma; }
   bool is_servo() const { return mode == SERVO; }

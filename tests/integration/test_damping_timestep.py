@@ -215,3 +215,35 @@ def test_damped_run_continues_exactly(lmp):
         tol = 0.0 if split == "two runs" else 1e-12
         for col in ("E_bond", "E_vdwl", "KinEng"):
             assert th[col][-1] == pytest.approx(ref[col][-1], rel=tol, abs=0), f"{split}: {col}"
+
+
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_critical_timestep_counts_wall_contacts(lmp, newton):
+    """A disk pressed on a rock/wall by an overlap d and touching nothing else: the wall's
+    springs set its critical step, sqrt(m / max(kn, ks)) or sqrt(I / (ks a^2)) with the
+    contact point a = R - d/2 from the centre, kn and ks the wall's in series with the
+    disk's ball stiffness 2 Ec t, (2 Ec t) / kratio (before, a wall contact did not count)."""
+    kn, ks, d = 2.8e9, 1.1e9, 1e-6
+    res = lmp(header(newton=newton) + f"""
+region box block {-5 * R} {5 * R} {-5 * R} {5 * R} -0.5 0.5 units box
+create_box 1 box
+create_atoms 1 single 0.0 {R - d} 0.0 units box
+set type 1 diameter {2 * R}
+set type 1 density/disc {RHO}
+pair_style rock/contact
+pair_coeff * * 1.4e9 2.5 0.5
+fix w all rock/wall kn {kn} ks {ks} mu 0.5 points {-4 * R} 0 {4 * R} 0
+fix nve all nve/sphere disc
+fix 2d all enforce2d
+fix ts all rock/timestep
+timestep 1e-10
+run 0
+""")
+    m = [l for l in res.output.splitlines() if l.startswith("rock/timestep: critical time step")]
+    dtc = float(m[0].split("critical time step")[1].split()[0])
+    a = R - 0.5 * d
+    series = lambda p, q: p * q / (p + q)
+    kne, kse = series(2 * 1.4e9, kn), series(2 * 1.4e9 / 2.5, ks)
+    expect = min(math.sqrt(MASS / max(kne, kse)), math.sqrt(0.5 * MASS * R * R / (kse * a * a)))
+    assert expect < 1e-5    # finite: without the wall the disk has no stiffness at all
+    assert dtc == pytest.approx(expect, rel=1e-5)
