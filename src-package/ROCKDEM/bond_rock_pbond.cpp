@@ -265,8 +265,7 @@ void BondRockPBond::compute(int eflag, int vflag)
     const double dx = x[j][0] - x[i][0];
     const double dy = x[j][1] - x[i][1];
     const double r = sqrt(dx * dx + dy * dy);
-    const double rinv = 1.0 / r;
-    const double nx = dx * rinv, ny = dy * rinv;
+    const double nx = dx / r, ny = dy / r;
     const double tx = -ny, ty = nx;
     if (r > rmax_seen) rmax_seen = r;
 

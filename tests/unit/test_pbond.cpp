@@ -71,20 +71,6 @@ TEST(PBondGeometry, UnequalRadiiLambdaThickness)
   EXPECT_DOUBLE_EQ(g.ks, 37e9 / 2.2e-3 / 1.7);
 }
 
-TEST(PBondGeometry, ReciprocalsOfTheFailureTest)
-{
-  // the per-step failure test multiplies by these instead of dividing
-  const PBondParams p = odd_params();
-  const PBondGeom g = pbond_geometry(p, R1, R2);
-  EXPECT_TRUE(RelNear(g.inv_area, 1.0 / g.area, 1e-15));
-  EXPECT_TRUE(RelNear(g.r_over_i, g.rbar / g.inertia, 1e-14));
-  PBondParams q = granite();
-  q.kratio = std::numeric_limits<double>::infinity();
-  const PBondGeom h = pbond_geometry(q, R1, R2);
-  EXPECT_EQ(h.ks, 0.0);
-  EXPECT_TRUE(RelNear(h.inv_area, 1.0 / h.area, 1e-15));
-}
-
 TEST(PBondGeometry, SymmetricInTheTwoRadii)
 {
   const PBondParams p = odd_params();

@@ -29,25 +29,16 @@ struct PBondGeom {
   double inertia;   // I = 2/3 rbar^3 t
   double kn;        // normal stiffness per unit area Ec / (R1 + R2)
   double ks;        // shear stiffness per unit area kn / kratio
-  double inv_area;  // 1 / A
-  double r_over_i;  // rbar / I = 6 t / A^2
 };
 
-// evaluated for every bond on every step: two divisions instead of six (the reciprocals of
-// A and R1 + R2 come from the reciprocal of their product; a profile of the bond loop had
-// its time in divsd latency)
 inline PBondGeom pbond_geometry(const PBondParams &p, double r1, double r2)
 {
   PBondGeom g;
   g.rbar = p.lambda * std::min(r1, r2);
   g.area = 2.0 * g.rbar * p.thick;
   g.inertia = (2.0 / 3.0) * g.rbar * g.rbar * g.rbar * p.thick;
-  const double rsum = r1 + r2;
-  const double w = 1.0 / (g.area * rsum);
-  g.inv_area = w * rsum;
-  g.kn = p.emod * (w * g.area);
-  g.ks = g.kn / p.kratio;    // kratio may be infinite: no shear stiffness
-  g.r_over_i = 6.0 * p.thick * g.inv_area * g.inv_area;
+  g.kn = p.emod / (r1 + r2);
+  g.ks = g.kn / p.kratio;
   return g;
 }
 
@@ -75,10 +66,10 @@ inline void pbond_increment(PBondState &s, const PBondGeom &g, double dus, doubl
 // stresses at the bond periphery: tensile sigma = Fn/A + beta |M| rbar / I, shear tau = |Fs|/A
 inline double pbond_sigma(const PBondGeom &g, double beta, double fn, double m)
 {
-  return fn * g.inv_area + beta * std::fabs(m) * g.r_over_i;
+  return fn / g.area + beta * std::fabs(m) * g.rbar / g.inertia;
 }
 
-inline double pbond_tau(const PBondGeom &g, double fs) { return std::fabs(fs) * g.inv_area; }
+inline double pbond_tau(const PBondGeom &g, double fs) { return std::fabs(fs) / g.area; }
 
 enum class Failure : int { none = 0, tension = 1, shear = 2 };
 
@@ -88,7 +79,7 @@ inline Failure pbond_failure(const PBondGeom &g, const PBondParams &p, double si
                              double fn, double fs, double m)
 {
   if (pbond_sigma(g, p.beta, fn, m) >= sigc) return Failure::tension;
-  const double tau_strength = tauc - (fn * g.inv_area) * p.tanphi;
+  const double tau_strength = tauc - (fn / g.area) * p.tanphi;
   if (pbond_tau(g, fs) >= tau_strength) return Failure::shear;
   return Failure::none;
 }
