@@ -107,8 +107,9 @@ def rows(path):
 
 
 def compare(res, ref, out, refdir, ckpt_step):
-    assert {k: v for k, v in res.items() if k != "seconds"} == \
-        {k: v for k, v in ref.items() if k != "seconds"}
+    timing = ("seconds", "cpu_seconds")    # of the process, not of the run
+    assert {k: v for k, v in res.items() if k not in timing} == \
+        {k: v for k, v in ref.items() if k not in timing}
     for f in ("cracks.txt", "timeseries.txt", "final.dump"):
         assert (out / f).read_bytes() == (refdir / f).read_bytes(), f"{f} differs"
     ts = rows(out / "timeseries.txt")
