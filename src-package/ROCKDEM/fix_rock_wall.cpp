@@ -483,7 +483,7 @@ void FixRockWall::visit_forces(RockForceVisitor &vis)
    point, which lies a = R - overlap/2 from the centre towards the wall (-n)
 ------------------------------------------------------------------------- */
 
-void FixRockWall::add_stiffness(double **k)
+template <class F> void FixRockWall::for_each_touch(F &&f)
 {
   double **x = atom->x;
   const double *radius = atom->radius;
@@ -494,13 +494,18 @@ void FixRockWall::add_stiffness(double **k)
     if (!(mask[i] & groupbit)) continue;
     const int nt = ROCKDEM::polyline_touches(xv.data(), yv.data(), xv.size(), x[i][0], x[i][1],
                                              radius[i], touch, MAXC);
-    const Law &c = law[type[i]];
-    for (int m = 0; m < nt; m++) {
-      const double overlap = radius[i] - touch[m].dist;
-      ROCKDEM::add_interaction_stiffness(k[i], c.kn, c.ks, -touch[m].nx, -touch[m].ny,
-                                         radius[i] - 0.5 * overlap, 0.0);
-    }
+    for (int m = 0; m < nt; m++) f(i, law[type[i]], touch[m]);
   }
+}
+
+void FixRockWall::add_stiffness(double **k)
+{
+  const double *radius = atom->radius;
+  for_each_touch([&](int i, const Law &c, const ROCKDEM::WallTouch &t) {
+    const double overlap = radius[i] - t.dist;
+    ROCKDEM::add_interaction_stiffness(k[i], c.kn, c.ks, -t.nx, -t.ny, radius[i] - 0.5 * overlap,
+                                       0.0);
+  });
 }
 
 /* ---------------------------------------------------------------------- */
@@ -572,24 +577,13 @@ double FixRockWall::compute_vector(int n)
 double FixRockWall::compute_scalar()
 {
   double e = 0.0, all = 0.0;
-  double **x = atom->x;
   const double *radius = atom->radius;
-  const int *type = atom->type;
-  const int *mask = atom->mask;
-  ROCKDEM::WallTouch touch[MAXC];
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const int nt = ROCKDEM::polyline_touches(xv.data(), yv.data(), xv.size(), x[i][0], x[i][1],
-                                             radius[i], touch, MAXC);
-    const Law &c = law[type[i]];
-    const ROCKDEM::ContactLaw cl{c.kn, c.ks, c.mu};
-    for (int m = 0; m < nt; m++) {
-      double fs = 0.0;
-      for (int k = 0; k < MAXC; k++)
-        if (slot_feature[i][k] == touch[m].feature) fs = slot_fs[i][k];
-      e += ROCKDEM::contact_energy(cl, radius[i] - touch[m].dist, fs);
-    }
-  }
+  for_each_touch([&](int i, const Law &c, const ROCKDEM::WallTouch &t) {
+    double fs = 0.0;
+    for (int k = 0; k < MAXC; k++)
+      if (slot_feature[i][k] == t.feature) fs = slot_fs[i][k];
+    e += ROCKDEM::contact_energy(ROCKDEM::ContactLaw{c.kn, c.ks, c.mu}, radius[i] - t.dist, fs);
+  });
   MPI_Allreduce(&e, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
 }

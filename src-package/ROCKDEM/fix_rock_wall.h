@@ -98,6 +98,9 @@ class FixRockWall : public Fix, public RockForceSource {
   std::vector<Law> law;    // per atom type
 
   void compute_contacts(bool apply, class RockForceVisitor *vis);
+  // f(i, law, touch) for every contact of an owned group atom with the wall (defined and
+  // used in fix_rock_wall.cpp only)
+  template <class F> void for_each_touch(F &&f);
   void reduce();
   double normal_stress(const double *sum);
   void parse_points(int &iarg, int narg, char **arg);

@@ -8,8 +8,9 @@
    bonded or, with clumps yes (the default when atoms carry molecule IDs), belong to one
    clump (same molecule ID > 0). With balance yes (newton_bond on) a bond is stored on the disk
    from which it points into the upper half plane, not on the lower tag, so each disk stores
-   about half its bonds (3 on a hex lattice) and extra/bond/per/atom can be halved. Unlike create_bonds many, the criterion is the gap between
-   surfaces, so disks of any radii are treated alike, and it runs with any special weights.
+   about half its bonds (3 on a hex lattice) and extra/bond/per/atom can be halved. Unlike
+   create_bonds many, the criterion is the gap between surfaces, so disks of any radii are
+   treated alike, and it runs with any special weights.
 ------------------------------------------------------------------------- */
 
 #include "rock_bonds.h"

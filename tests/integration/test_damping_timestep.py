@@ -217,8 +217,8 @@ def test_damped_run_continues_exactly(lmp):
             assert th[col][-1] == pytest.approx(ref[col][-1], rel=tol, abs=0), f"{split}: {col}"
 
 
-@pytest.mark.parametrize("newton", ["on", "off"])
-def test_critical_timestep_counts_wall_contacts(lmp, newton):
+@pytest.mark.parametrize("newton,np_ranks", [("on", 1), ("off", 1), ("on", 2), ("off", 2)])
+def test_critical_timestep_counts_wall_contacts(lmp, newton, np_ranks):
     """A disk pressed on a rock/wall by an overlap d and touching nothing else: the wall's
     springs set its critical step, sqrt(m / max(kn, ks)) or sqrt(I / (ks a^2)) with the
     contact point a = R - d/2 from the centre, kn and ks the wall's in series with the
@@ -238,7 +238,7 @@ fix 2d all enforce2d
 fix ts all rock/timestep
 timestep 1e-10
 run 0
-""")
+""", np_ranks=np_ranks)
     m = [l for l in res.output.splitlines() if l.startswith("rock/timestep: critical time step")]
     dtc = float(m[0].split("critical time step")[1].split()[0])
     a = R - 0.5 * d

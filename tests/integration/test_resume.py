@@ -42,8 +42,9 @@ def call(kind, spec, out, ranks, speed, checkpoint, sigma3=0.0):
     if kind == "compression":
         return (f"runner.compression({PSET!r}, {str(spec)!r}, {sigma3!r}, {speed!r}, "
                 f"{str(out)!r}, checkpoint={checkpoint}, np_ranks={ranks}, quiet=True)")
+    jaws = "curved" if kind == "brazilian-curved" else "flat"
     return (f"runner.brazilian({PSET!r}, {str(spec)!r}, {speed!r}, {str(out)!r}, "
-            f"checkpoint={checkpoint}, np_ranks={ranks}, quiet=True)")
+            f"checkpoint={checkpoint}, np_ranks={ranks}, quiet=True, jaws={jaws!r})")
 
 
 def run_call(src):
@@ -134,6 +135,9 @@ def compare(res, ref, out, refdir, ckpt_step):
     ("compression", 1, 0.05, 3000),
     ("compression", 2, 0.2, 2000),
     ("brazilian", 1, 0.01, 2000),
+    # curved jaws: their places (computed from the disks at the start) come back from the
+    # checkpoint, not from the disks at the resume
+    ("brazilian-curved", 2, 0.01, 2000),
 ])
 def test_kill_and_resume_matches_uninterrupted(tmp_path, specimen, kind, ranks, speed,
                                                checkpoint):

@@ -49,7 +49,8 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
                                               log=log))
     meta = {"set": pset, "seeds": len(seeds), "disks": float(sum(disks) / len(disks)),
             "width_mm": width * 1e3, "height_mm": height * 1e3, "platen_speed_m_s": speed,
-            "brazilian_speed_m_s": braz_speed, "brazilian_jaws": jaws, "sigma3_MPa": [s * 1e-6 for s in sigma3s],
+            "brazilian_speed_m_s": braz_speed, "brazilian_jaws": jaws,
+            "sigma3_MPa": [s * 1e-6 for s in sigma3s],
             "genesis": [r["genesis"] for r in runs]}
     wall = time.time() - t0
     summary = report.write_report(out, tests, meta=meta, set_name=pset,
