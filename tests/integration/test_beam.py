@@ -81,6 +81,28 @@ def test_built_geometry(run1):
     assert abs(gxb - xc) < 4 * RMIN and gyb - y0 < 3 * RMIN
 
 
+def test_contact_laws_of_the_parts(run1):
+    """The laws in force during the run (write_coeff after the set-up): the interface layer's
+    own shear stiffness and friction, frictionless platens, cups, rollers and hinge balls with
+    no shear stiffness, and the rock's law. (A `pair_coeff * *` in the shared dynamics include
+    once reset them all to the rock's: rollers with friction 0.75, no interface layer.)"""
+    out, _ = run1
+    p = runner.read_parameters("sulfaset-clumped")
+    laws = {}
+    for line in (out / "coeffs.txt").read_text().splitlines():
+        w = line.split()
+        if w[:1] == ["pair_coeff"]:
+            laws[(int(w[1]), int(w[2]))] = tuple(float(x) for x in w[3:6])
+    assert len(laws) == 10    # 4 types
+    assert laws[(1, 1)] == pytest.approx((p["ec"], p["knks"], p["mu"]))
+    assert laws[(2, 2)] == pytest.approx((p["ec"], 2 * p["ec"] / 1e3, 0.01))
+    for t in (3, 4):
+        assert laws[(t, t)][2] == 0.0 and laws[(t, t)][1] >= 1e9
+        for o in (1, 2):    # a contact takes the smaller friction: none at platens and rollers
+            assert laws[(o, t)][2] == 0.0
+    assert laws[(1, 2)][2] == pytest.approx(0.01)
+
+
 def test_wide_notch_releases_clumps(specimen, tmp_path):
     """A notch wider than a grain cuts clumps: their other members become free disks."""
     res = run_beam(specimen, tmp_path, notch_w=3e-3, maxsteps=1000, chunk=1000, dumpevery=0)
