@@ -103,6 +103,18 @@ def test_contact_laws_of_the_parts(run1):
     assert laws[(1, 2)][2] == pytest.approx(0.01)
 
 
+def test_own_genesis_keeps_the_beam_parameters(tmp_path):
+    """Without a spec the deck runs genesis itself (included): genesis's own variables must not
+    take the place of the beam's (its porosity-circle radius once became the beam's rc,
+    8.75 mm circles at full size instead of 1 mm)."""
+    r = runner.run_deck("beam.lmp", {"L": L, "h": H, "notch_h": NOTCH_H, "seed": 1,
+                                     "out": tmp_path, "maxsteps": 200, "chunk": 100},
+                        tmp_path, quiet=True)
+    assert r["disks"] > 0 and (tmp_path / "specimen.data").exists()
+    g = beam.read_geometry(tmp_path / "geometry.txt")
+    assert g["circle_radius"] == pytest.approx(1e-3 * H / 0.022, rel=1e-12)
+
+
 def test_wide_notch_releases_clumps(specimen, tmp_path):
     """A notch wider than a grain cuts clumps: their other members become free disks."""
     res = run_beam(specimen, tmp_path, notch_w=3e-3, maxsteps=1000, chunk=1000, dumpevery=0)
