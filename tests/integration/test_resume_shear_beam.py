@@ -50,6 +50,20 @@ def prepare(specdir, out):
     shutil.copy(specdir / "clumps.rigid", out / "clumps.rigid")
 
 
+def kill_and_resume(tmp_path, specdir, call, seed):
+    """An uninterrupted run of call(folder), then the same call killed after its first
+    checkpoint and run again; returns both results, both folders and the checkpoint step."""
+    refdir, out = tmp_path / "ref", tmp_path / "killed"
+    prepare(specdir, refdir)
+    prepare(specdir, out)
+    env = {"runner": runner}
+    ref = eval(call(refdir), env)
+    ckpt = kill_after_checkpoint(call(out), out, seed=seed)
+    res = eval(call(out), env)
+    assert f"resuming from the checkpoint of step {ckpt}" in (out / "log.lammps").read_text()
+    return res, ref, out, refdir, ckpt
+
+
 def check_same(res, ref, out, refdir, files, series, ckpt_step, every):
     assert {k: v for k, v in res.items() if k not in TIMING} == \
         {k: v for k, v in ref.items() if k not in TIMING}
@@ -70,15 +84,8 @@ def check_same(res, ref, out, refdir, files, series, ckpt_step, every):
 @pytest.mark.parametrize("ranks", [1, 2])
 def test_direct_shear_kill_and_resume(tmp_path, ds_spec, ranks):
     specdir, spec = ds_spec
-    refdir, out = tmp_path / "ref", tmp_path / "killed"
-    prepare(specdir, refdir)
-    prepare(specdir, out)
-    env = {"runner": runner}
-    ref = eval(ds_call(spec, refdir, ranks, 3000), env)
-    src = ds_call(spec, out, ranks, 3000)
-    ckpt = kill_after_checkpoint(src, out, seed=11 * ranks)
-    res = eval(src, env)
-    assert f"resuming from the checkpoint of step {ckpt}" in (out / "log.lammps").read_text()
+    res, ref, out, refdir, ckpt = kill_and_resume(
+        tmp_path, specdir, lambda d: ds_call(spec, d, ranks, 3000), seed=11 * ranks)
     assert ckpt > res["shear_start_step"], "the checkpoint falls in the shear"
     check_same(res, ref, out, refdir,
                ("cracks.txt", "timeseries.txt", "final.dump", "peak.dump", "dump.particles"),
@@ -89,15 +96,8 @@ def test_direct_shear_kill_and_resume(tmp_path, ds_spec, ranks):
 
 @pytest.mark.parametrize("ranks", [1, 2])
 def test_beam_kill_and_resume(tmp_path, beam_spec, ranks):
-    refdir, out = tmp_path / "ref", tmp_path / "killed"
-    prepare(beam_spec, refdir)
-    prepare(beam_spec, out)
-    env = {"runner": runner}
-    ref = eval(beam_call(beam_spec, refdir, ranks, 10000), env)
-    src = beam_call(beam_spec, out, ranks, 10000)
-    ckpt = kill_after_checkpoint(src, out, seed=5 + ranks)
-    res = eval(src, env)
-    assert f"resuming from the checkpoint of step {ckpt}" in (out / "log.lammps").read_text()
+    res, ref, out, refdir, ckpt = kill_and_resume(
+        tmp_path, beam_spec, lambda d: beam_call(beam_spec, d, ranks, 10000), seed=5 + ranks)
     assert res["stop"] != "maxsteps"
     check_same(res, ref, out, refdir,
                ("cracks.txt", "beam.txt", "final.dump", "dump.particles", "geometry.txt",
