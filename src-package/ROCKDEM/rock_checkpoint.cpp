@@ -1,11 +1,13 @@
 /* ----------------------------------------------------------------------
    ROCKDEM package for LAMMPS: rock/checkpoint command.
 
-   rock/checkpoint save BASE [var ...] [match var ...]
+   rock/checkpoint save BASE [var ...] [redefinable var ...] [match var ...]
                                           write BASE-<step>.restart, then BASE.vars (the restart's
                                           name, the step and the listed variables as index
-                                          variables; the match variables as comments), then
-                                          delete the previous checkpoint
+                                          variables, those after redefinable as equal-style
+                                          ones (if equal-style) or strings, which a deck can
+                                          define again; the match variables as comments),
+                                          then delete the previous checkpoint
    rock/checkpoint load BASE              define the variables of BASE.vars (deleting any of the
                                           same name first)
    rock/checkpoint check BASE             error unless each match variable of BASE.vars has the
@@ -99,15 +101,24 @@ void RockCheckpoint::save(const std::string &base, int nvar, char **vars)
 {
   // deck variables first: an error here must not leave a half-made checkpoint
   std::string body;
-  bool match = false;
+  bool match = false, redefinable = false;
   for (int k = 0; k < nvar; k++) {
     if (strcmp(vars[k], "match") == 0) {
       match = true;
       continue;
     }
+    if (strcmp(vars[k], "redefinable") == 0 && !match) {
+      redefinable = true;
+      continue;
+    }
     const int iv = input->variable->find(vars[k]);
     if (iv < 0) error->all(FLERR, "rock/checkpoint save: variable {} does not exist", vars[k]);
     std::string value;
+    // redefinable: a deck may define the variable again after a load (index variables cannot
+    // be), and an equal-style one reads as without the checkpoint (LAMMPS gives ${name} and
+    // v_name in a formula 15 digits; an index variable would give all 17)
+    const char *style = "index";
+    if (redefinable) style = input->variable->equalstyle(iv) ? "equal" : "string";
     // match values compare as strings (check uses the same retrieve)
     if (!match && input->variable->equalstyle(iv)) {
       value = fmt::format("{:.17g}", input->variable->compute_equal(iv));
@@ -122,7 +133,7 @@ void RockCheckpoint::save(const std::string &base, int nvar, char **vars)
     if (match)
       body += fmt::format("# match {} {}\n", vars[k], value);
     else
-      body += fmt::format("variable {} index {}\n", vars[k], value);
+      body += fmt::format("variable {} {} {}\n", vars[k], style, value);
   }
 
   const bigint step = update->ntimestep;
@@ -170,7 +181,9 @@ void RockCheckpoint::load(const std::string &base)
   while (std::getline(is, line)) {
     std::istringstream ls(line);
     std::string w1, name, w3;
-    if (!(ls >> w1 >> name >> w3) || w1 != "variable" || w3 != "index") continue;
+    if (!(ls >> w1 >> name >> w3) || w1 != "variable" ||
+        (w3 != "index" && w3 != "equal" && w3 != "string"))
+      continue;
     // index variables cannot be redefined: a deck that resumes in the same process (or
     // redefines one of them before) gets the checkpoint's value
     if (input->variable->find(name.c_str()) >= 0) input->one("variable " + name + " delete");

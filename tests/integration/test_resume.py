@@ -70,18 +70,29 @@ def job_processes(out):
     return pids
 
 
-def kill_after_checkpoint(src, out, seed, timeout=300):
-    """Start the call in its own process group; once a checkpoint exists, wait a random-ish
-    while and SIGKILL the group. Returns the step of the checkpoint seen at the kill."""
+def kill_after_checkpoint(src, out, seed, timeout=300, vars_name="checkpoint.vars",
+                          done="final.dump", ready=None, delay=(0.05, 0.8)):
+    """Start the call in its own process group; once a checkpoint exists (and ready(text of the
+    vars file) holds), wait a random-ish while and SIGKILL the group. Returns the step of the
+    checkpoint seen at the kill. vars_name: the deck's vars file; done: a file only a finished
+    run writes."""
+    vars_file = out / vars_name
     proc = subprocess.Popen([sys.executable, "-c", f"from rockdem_tools import runner\n{src}"],
                             start_new_session=True, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
     t0 = time.time()
-    while not (out / "checkpoint.vars").exists():
-        assert proc.poll() is None, "the run ended before its first checkpoint"
+
+    def seen():
+        try:
+            return ready is None or ready(vars_file.read_text())
+        except OSError:    # not there yet (or renamed over just now)
+            return False
+
+    while not (vars_file.exists() and seen()):
+        assert proc.poll() is None, "the run ended before the checkpoint awaited"
         assert time.time() - t0 < timeout, "no checkpoint within the timeout"
         time.sleep(0.02)
-    time.sleep(random.Random(seed).uniform(0.05, 0.8))
+    time.sleep(random.Random(seed).uniform(*delay))
     assert proc.poll() is None, "the run ended before the kill: lengthen it"
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
@@ -98,8 +109,8 @@ def kill_after_checkpoint(src, out, seed, timeout=300):
                 pass
         time.sleep(0.05)
     assert not job_processes(out), "every process of the killed run is gone"
-    m = re.search(r"ckpt_step index (\d+)", (out / "checkpoint.vars").read_text())
-    assert m and not (out / "final.dump").exists(), "killed mid-run, checkpoint left behind"
+    m = re.search(r"ckpt_step index (\d+)", vars_file.read_text())
+    assert m and not (out / done).exists(), "killed mid-run, checkpoint left behind"
     return int(m.group(1))
 
 

@@ -2,8 +2,9 @@
 visible progress, and collect the 'GENESIS key value' / 'RESULT key value' lines they print.
 
 Checkpoint and resume: the compression and Brazilian decks checkpoint every `checkpoint` steps
-(inputs/checkpoint.lmp) and resume by themselves when run again with the same variables in the
-same folder; run_deck keeps the log of the interrupted run (log.lammps.1, .2, ...).
+(inputs/checkpoint.lmp), genesis at the end of a loop iteration once `checkpoint` steps have
+passed (genesis-checkpoint.vars); each resumes by itself when run again with the same variables
+in the same folder, and run_deck keeps the log of the interrupted run (log.lammps.1, .2, ...).
 run_specimen_tests(resume=True) also keeps what a killed call had finished: the specimen
 (genesis.json) and each finished test (result.json), when their arguments are the same.
 
@@ -59,7 +60,7 @@ def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
     log = workdir / log_name
-    if (workdir / "checkpoint.vars").exists() and log.exists():
+    if _has_checkpoint(workdir) and log.exists():
         # the deck will resume: keep the interrupted run's log
         k = 1
         while log.with_name(f"{log.name}.{k}").exists():
@@ -81,7 +82,8 @@ def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=
     for line in proc.stdout:
         tail.append(line)
         tail = tail[-40:]
-        m = re.match(r"(RESULT|GENESIS) (\S+) (\S+)", line)
+        # a key is a word: "GENESIS note: ..." lines are not values
+        m = re.match(r"(RESULT|GENESIS) (\w+) (\S+)", line)
         if m:
             try:
                 results[m.group(2)] = float(m.group(3))
@@ -104,12 +106,21 @@ def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=
     return results
 
 
-def genesis(pset, width, height, seed, out, **kw):
-    """Make a specimen in out/ (data file, restart, log) and its report (specimen.json/png)."""
+def _has_checkpoint(workdir):
+    """A checkpoint a deck resumes from: checkpoint.vars (the test decks) or NAME-checkpoint.vars
+    (genesis-checkpoint.vars; a test deck that makes its own specimen can leave both)."""
+    return any(p.name == "checkpoint.vars" or p.name.endswith("-checkpoint.vars")
+               for p in Path(workdir).glob("*checkpoint.vars") if p.is_file())
+
+
+def genesis(pset, width, height, seed, out, checkpoint=None, **kw):
+    """Make a specimen in out/ (data file, restart, log) and its report (specimen.json/png).
+    checkpoint: as for compression (None: the deck's default; 0: none); a killed call made
+    again resumes from its last checkpoint and makes the same specimen."""
     from . import specimen
-    r = run_deck("genesis.lmp", {"set": pset, "W": width, "H": height, "seed": seed,
-                                 "out": out}, out, "genesis.log",
-                 label=f"genesis {pset} seed {seed}", **kw)
+    v = _checkpoint_vars({"set": pset, "W": width, "H": height, "seed": seed, "out": out},
+                         checkpoint)
+    r = run_deck("genesis.lmp", v, out, "genesis.log", label=f"genesis {pset} seed {seed}", **kw)
     r["report"] = specimen.report(out)
     return r
 
@@ -157,8 +168,8 @@ def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), 
     """Genesis, then every compression test and the Brazilian on that specimen.
     Returns {'genesis': {...}, 'tests': [{'kind', 'sigma3', 'dir', 'results'}...]}.
     resume: a call killed part way and made again with the same arguments keeps the specimen
-    and the finished tests and resumes the others from their checkpoints (resume=False
-    starts every step afresh). jaws: the Brazilian's platens, flat or curved (ISRM jaws,
+    and the finished tests and resumes genesis and the others from their checkpoints
+    (resume=False starts every step afresh). jaws: the Brazilian's platens, flat or curved (ISRM jaws,
     run in brazilian-curved/)."""
     if jaws not in ("flat", "curved"):
         raise RunError(f"jaws = {jaws!r} must be 'flat' or 'curved'")
@@ -169,7 +180,10 @@ def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), 
             "params": read_parameters(pset)}
     g = _reuse(spec_dir / "genesis.json", gkey) if resume and spec.exists() else None
     if g is None:
-        g = genesis(pset, width, height, seed, spec_dir, quiet=quiet)
+        if not resume:
+            for f in spec_dir.glob("genesis-checkpoint*"):
+                f.unlink()
+        g = genesis(pset, width, height, seed, spec_dir, quiet=quiet, checkpoint=checkpoint)
         _store(spec_dir / "genesis.json", gkey, g)
     jobs_list = [("compression", s3, out / (f"ucs" if s3 == 0 else f"biaxial-{s3 / 1e6:g}MPa"))
                  for s3 in sigma3s] + [("brazilian", 0.0,

@@ -53,7 +53,7 @@ def read_data_file(path):
 def genesis_values(log):
     out = {}
     for line in Path(log).read_text().splitlines():
-        m = re.match(r"GENESIS (\S+) (\S+)", line)
+        m = re.match(r"GENESIS (\w+) (\S+)", line)    # not the "GENESIS note: ..." lines
         if m:
             try:
                 out[m.group(1)] = float(m.group(2))
