@@ -1,9 +1,9 @@
-"""Run the ROCKDEM decks (genesis, compression, Brazilian, direct shear, beam) as LAMMPS subprocesses, with
-visible progress, and collect the 'GENESIS key value' / 'RESULT key value' lines they print.
+"""Run the ROCKDEM decks (genesis, compression, Brazilian, direct shear, beam) as LAMMPS
+subprocesses, with visible progress, and collect the 'GENESIS key value' / 'RESULT key value' lines they print.
 
 Checkpoint and resume: the compression, Brazilian, direct shear and beam decks checkpoint
-every `checkpoint` steps (inputs/checkpoint.lmp), genesis at the end of a loop iteration once `checkpoint` steps have
-passed (genesis-checkpoint.vars); each resumes by itself when run again with the same variables
+every `checkpoint` steps (inputs/checkpoint.lmp), genesis at the end of a loop iteration once
+`checkpoint` steps have passed (genesis-checkpoint.vars); each resumes by itself when run again with the same variables
 in the same folder, and run_deck keeps the log of the interrupted run (log.lammps.1, .2, ...).
 run_specimen_tests(resume=True) also keeps what a killed call had finished: the specimen
 (genesis.json) and each finished test (result.json), when their arguments are the same.
