@@ -113,7 +113,7 @@ def test_sweep_killed_and_resumed(lmp, tmp_path):
     for r in recs:
         for t in r["tests"].values():
             log = Path(t["dir"], "log.lammps").read_text()
-            assert f"pair_coeff * * 49e9 1.0 {r['value']}\n" in log
+            assert f"pair_coeff 1 1 49e9 1.0 {r['value']}\n" in log
     # every crack file of a resumed test is whole: the test that was cut off was rerun from
     # its start, not appended to
     for r in recs:

@@ -1,5 +1,6 @@
 """Run the ROCKDEM decks (genesis, compression, Brazilian, direct shear, beam) as LAMMPS
-subprocesses, with visible progress, and collect the 'GENESIS key value' / 'RESULT key value' lines they print.
+subprocesses, with visible progress, and collect the 'GENESIS key value' / 'RESULT key value'
+lines they print.
 
 Checkpoint and resume: the compression, Brazilian, direct shear and beam decks checkpoint
 every `checkpoint` steps (inputs/checkpoint.lmp), genesis at the end of a loop iteration once
