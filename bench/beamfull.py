@@ -41,7 +41,8 @@ def main():
         g = runner.genesis(a.set, a.L, a.h, a.seed, spec, np_ranks=a.np)
     run = work / "beam"
     run.mkdir(parents=True, exist_ok=True)
-    (run / "clumps.rigid").write_bytes((spec / "clumps.rigid").read_bytes())
+    if not (run / "checkpoint.vars").exists():    # a resume keeps the run's own clump file
+        (run / "clumps.rigid").write_bytes((spec / "clumps.rigid").read_bytes())
     r = beam.run(str(run), a.set, a.L, a.h, a.seed, a.dsig, a.np, spec=str(spec))
     outdir = Path(a.outdir) if a.outdir else work / "report"
     s = beam.report(str(run), str(outdir), set_name=a.set, seconds=r["seconds"])
