@@ -4,11 +4,15 @@ speeds; sigma_c and E against speed, and the fastest speed whose halving changes
 by less than 1 %. Writes bench/results/quasistatic.json (speeds_m_s, sigma_c_MPa, E_GPa,
 chosen_m_s), the Brazilian sigma_t at --braz-speeds, and the run time against error Pareto
 bench/results/pareto-platen_speed.json + .png (error: relative change of sigma_c, E, sigma_t
-from the slowest run). Options: --set, --width, --height, --speeds (comma-separated, m/s)."""
+from the slowest run). Options: --set, --width, --height, --speeds (comma-separated, m/s),
+--jaws (the Brazilian's platens), --jobs (the UCS and the Brazilian series side by side).
+A set other than sulfaset-clumped writes quasistatic-<set>.json and pareto-platen_speed-<set>.*
+so that the committed sulfaset-clumped figures stay."""
 import argparse
 import json
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -25,34 +29,47 @@ def main():
     ap.add_argument("--braz-speeds", default="0.2,0.1,0.05,0.025,0.0125")
     ap.add_argument("--default", type=float, default=0.025, help="the decks' default speed")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--jaws", default="flat", choices=("flat", "curved"))
+    ap.add_argument("--jobs", type=int, default=1, help="run the two series side by side (2)")
     a = ap.parse_args()
     speeds = [float(s) for s in a.speeds.split(",")]
-    rows = []
     with tempfile.TemporaryDirectory() as tmp:
         spec_dir = Path(tmp) / "spec"
         runner.genesis(a.set, a.width, a.height, a.seed, spec_dir)
-        for v in speeds:
-            d = Path(tmp) / f"v{v}"
+
+        def workdir(name):
+            d = Path(tmp) / name
             d.mkdir()
             rigid = spec_dir / "clumps.rigid"
             if rigid.exists():
                 (d / "clumps.rigid").write_bytes(rigid.read_bytes())
-            r = runner.compression(a.set, spec_dir / "specimen.restart", 0.0, v, d)
-            t = report.load_test("compression", d / "timeseries.txt", log=d / "log.lammps")
-            rows.append({"speed": v, "sigma_c": t["derived"]["peak_MPa"],
-                         "E": t["derived"]["E_GPa"], "seconds": r["seconds"]})
-            print(json.dumps(rows[-1]), flush=True)
-        braz = []
-        for v in [float(x) for x in a.braz_speeds.split(",") if x]:
-            d = Path(tmp) / f"b{v}"
-            d.mkdir()
-            rigid = spec_dir / "clumps.rigid"
-            if rigid.exists():
-                (d / "clumps.rigid").write_bytes(rigid.read_bytes())
-            r = runner.brazilian(a.set, spec_dir / "specimen.restart", v, d)
-            t = report.load_test("brazilian", d / "timeseries.txt", log=d / "log.lammps")
-            braz.append({"speed": v, "sigma_t": t["derived"]["sigma_t_MPa"], "seconds": r["seconds"]})
-            print(json.dumps(braz[-1]), flush=True)
+            return d
+
+        def ucs_series():
+            out = []
+            for v in speeds:
+                d = workdir(f"v{v}")
+                r = runner.compression(a.set, spec_dir / "specimen.restart", 0.0, v, d)
+                t = report.load_test("compression", d / "timeseries.txt", log=d / "log.lammps")
+                out.append({"speed": v, "sigma_c": t["derived"]["peak_MPa"],
+                            "E": t["derived"]["E_GPa"], "seconds": r["seconds"]})
+                print(json.dumps(out[-1]), flush=True)
+            return out
+
+        def braz_series():
+            out = []
+            for v in [float(x) for x in a.braz_speeds.split(",") if x]:
+                d = workdir(f"b{v}")
+                r = runner.brazilian(a.set, spec_dir / "specimen.restart", v, d, jaws=a.jaws)
+                t = report.load_test("brazilian", d / "timeseries.txt", log=d / "log.lammps")
+                out.append({"speed": v, "sigma_t": t["derived"]["sigma_t_MPa"],
+                            "seconds": r["seconds"]})
+                print(json.dumps(out[-1]), flush=True)
+            return out
+
+        with ThreadPoolExecutor(max_workers=max(1, min(2, a.jobs))) as ex:
+            fu, fb = ex.submit(ucs_series), ex.submit(braz_series)
+            rows, braz = fu.result(), fb.result()
     braz.sort(key=lambda r: -r["speed"])
     rows.sort(key=lambda r: -r["speed"])
     chosen = None
@@ -75,12 +92,13 @@ def main():
            "slow_scatter": slow_scatter(rows, chosen),
            "brazilian_speeds_m_s": [r["speed"] for r in braz],
            "sigma_t_MPa": [r["sigma_t"] for r in braz],
-           "brazilian_seconds": [r["seconds"] for r in braz]}
+           "brazilian_seconds": [r["seconds"] for r in braz], "jaws": a.jaws, "seed": a.seed}
     res = ROOT / "bench" / "results"
     res.mkdir(parents=True, exist_ok=True)
-    (res / "quasistatic.json").write_text(json.dumps(out, indent=2) + "\n")
+    tag = "" if a.set == "sulfaset-clumped" else f"-{a.set}"
+    (res / f"quasistatic{tag}.json").write_text(json.dumps(out, indent=2) + "\n")
     print(json.dumps(out, indent=2))
-    pareto(out, a.default, res)
+    pareto(out, a.default, res, tag)
 
 
 def slow_scatter(rows, chosen):
@@ -100,7 +118,7 @@ def slow_scatter(rows, chosen):
                                        if r["speed"] < chosen - 1e-12]}
 
 
-def pareto(q, default, res):
+def pareto(q, default, res, tag=""):
     """Run time against error: each speed's wall time and the relative change of sigma_c, E
     (and sigma_t for the Brazilian speeds) from the slowest run."""
     sc0, E0 = q["sigma_c_MPa"][-1], q["E_GPa"][-1]
@@ -114,7 +132,7 @@ def pareto(q, default, res):
         st0 = q["sigma_t_MPa"][-1]
         out["brazilian"] = {"values": q["brazilian_speeds_m_s"], "wall_s": q["brazilian_seconds"],
                             "error": [abs(s / st0 - 1) for s in q["sigma_t_MPa"]]}
-    (res / "pareto-platen_speed.json").write_text(json.dumps(out, indent=2) + "\n")
+    (res / f"pareto-platen_speed{tag}.json").write_text(json.dumps(out, indent=2) + "\n")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -133,7 +151,7 @@ def pareto(q, default, res):
     ax.set_title(f"platen speed (m/s): {q['set']} {q['width_mm']:g} x {q['height_mm']:g} mm")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(res / "pareto-platen_speed.png", dpi=110)
+    fig.savefig(res / f"pareto-platen_speed{tag}.png", dpi=110)
     plt.close(fig)
 
 
