@@ -127,6 +127,22 @@ def test_normal_stress_held_while_shearing(run1):
     assert res["normal_stress_mean_rel_dev"] < 0.02
 
 
+def test_light_platen_holds_the_normal_stress(spec, run1, tmp_path):
+    """The platen's mass is what shakes the normal stress (applied force less mass x
+    acceleration): the default (pl_mass not given: sigma_n / 10 MPa = 0.05 here) keeps every
+    500-step mean within 2 % of the target over the whole shear, where the reference's
+    rock-density platen (pl_mass 1) does not; the masses are scaled exactly."""
+    d, r = run1
+    heavy = _run(spec, tmp_path, pl_mass=1.0)
+    assert r["platen_mass_factor"] == pytest.approx(SIGMA_N / 1e7, rel=1e-12)
+    assert heavy["platen_mass_factor"] == 1.0
+    assert r["platen_mass_kg"] == pytest.approx(heavy["platen_mass_kg"] * SIGMA_N / 1e7, rel=1e-9)
+    print(f"largest 500-step deviation: light platen {r['normal_stress_max_rel_dev']:.4f}, "
+          f"rock-density platen {heavy['normal_stress_max_rel_dev']:.4f}")
+    assert r["normal_stress_max_rel_dev"] < 0.02
+    assert r["normal_stress_max_rel_dev"] < heavy["normal_stress_max_rel_dev"]
+
+
 def test_analysis_contract(run1, tmp_path):
     d, r = run1
     s = ds.analyse_series([d], tmp_path, meta={"set": SET})
@@ -184,5 +200,10 @@ def test_bad_input_is_a_clear_error(tmp_path, spec):
         with pytest.raises(runner.RunError,
                            match=rf"ERROR: directshear: sigma_n = {bad} Pa must be > 0"):
             ds.run_one(SET, spec[0], bad, tmp_path / "b", width=W, quiet=True)
+    for bad in ("0", "1.5"):
+        with pytest.raises(runner.RunError,
+                           match=rf"ERROR: directshear: pl_mass = {bad} must be > 0 and <= 1"):
+            ds.run_one(SET, spec[0], SIGMA_N, tmp_path / "p", width=W, quiet=True,
+                       extra={"pl_mass": bad})
     with pytest.raises(runner.RunError, match="v = -0.1 m/s must be > 0"):
         ds.run_one(SET, spec[0], SIGMA_N, tmp_path / "c", width=W, speed=-0.1, quiet=True)

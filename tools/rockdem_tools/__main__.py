@@ -182,14 +182,18 @@ def _cmd_directshear(args):
         sig = [float(s) * 1e6 for s in args.sigmas.split(",")]
         if any(s <= 0 for s in sig):
             raise ToolError(f"directshear: normal stresses must be > 0 MPa, got {args.sigmas}")
+        if args.pl_mass is not None and not 0 < args.pl_mass <= 1:
+            raise ToolError(f"directshear: --pl-mass must be > 0 and <= 1, got {args.pl_mass}")
         dirs = ds.run_series(args.set, args.width, args.seed, sig, out, args.speed, args.ramp,
-                             args.platen, args.gap, args.jobs, args.np)
+                             args.platen, args.gap, args.jobs, args.np,
+                             extra=None if args.pl_mass is None else {"pl_mass": args.pl_mass})
         meta = json.load(open(manifest))["meta"]
     meta = {"set": meta["set"], "width_mm": meta["width_m"] * 1e3, "disks": meta.get("disks"),
             "seed": meta["seed"], "platen_speed_m_s": meta["speed_m_s"],
             "platen_mm": meta["platen_m"] * 1e3, "ranks": meta.get("ranks"),
             "wall_seconds": meta.get("wall_seconds"),
-            "genesis_seconds": meta.get("genesis_seconds")}
+            "genesis_seconds": meta.get("genesis_seconds"),
+            "pl_mass": meta.get("pl_mass", 1.0)}
     s = ds.analyse_series(dirs, out, meta=meta, json_name=args.json_name)
     print(f"c = {s['c_MPa']:.4g} MPa, phi = {s['phi_deg']:.4g} deg")
     for r in s["runs"]:
@@ -329,6 +333,9 @@ def build_parser():
     ds.add_argument("--ramp", type=int, default=1000, help="velocity ramp, steps (1000)")
     ds.add_argument("--platen", type=float, default=5e-3, help="platen thickness, m (0.005)")
     ds.add_argument("--gap", type=float, default=None, help="box gap, m (7 mm x W / 50.8 mm)")
+    ds.add_argument("--pl-mass", type=float, default=None,
+                    help="factor on the platen's mass (default: the deck's sigma_n / 10 MPa "
+                         "within [1e-3, 1]; 1: rock density, as the reference)")
     ds.add_argument("--jobs", type=int, default=2, help="runs side by side (2)")
     ds.add_argument("--np", type=int, default=1, help="MPI ranks per run (1)")
     ds.add_argument("--analyse-only", action="store_true",

@@ -75,7 +75,8 @@ def run_series(pset="sulfaset-clumped", width=0.0508, seed=1, sigmas=DEFAULT_SIG
     spec, g = make_specimen(pset, width, seed, out / "specimen", platen, np_ranks, quiet)
     meta = {"set": pset, "width_m": width, "seed": seed, "speed_m_s": speed, "ramp": ramp,
             "platen_m": platen, "gap_m": gap, "genesis_seconds": g.get("seconds"),
-            "disks": g.get("disks"), "ranks": np_ranks, "jobs": jobs}
+            "disks": g.get("disks"), "ranks": np_ranks, "jobs": jobs,
+            "pl_mass": (extra or {}).get("pl_mass", "auto")}
 
     def one(s):
         d = out / _label(s)
@@ -208,6 +209,8 @@ def analyse_run(run_dir, pre=DEFAULT_PRE, post=DEFAULT_POST):
         "normal_stress_mean_rel_dev_to_peak": float(abs(np.mean(sn[pre_sel]) / sn_target - 1)),
         "normal_stress_chunk_max_rel_dev": res.get("normal_stress_max_rel_dev"),
         "normal_stress_chunk_max_rel_dev_to_peak": res.get("normal_stress_max_rel_dev_to_peak"),
+        # 1: rock density (the reference); older runs, made before the option, had 1
+        "platen_mass_factor": res.get("platen_mass_factor", 1.0),
         "box_normal_stress_mean_MPa": float(np.mean(ser["box_normal_stress_MPa"])),
         "box_normal_stress_at_peak_MPa": float(ser["box_normal_stress_MPa"][kp]),
         "final_shear_disp_mm": float(ser["shear_disp_mm"][-1]),
