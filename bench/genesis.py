@@ -48,7 +48,11 @@ def main():
                     "target_porosity": r["target_porosity"],
                     "isotropic_stress_MPa": r["isotropic_stress_Pa"] * 1e-6,
                     "target_stress_MPa": r["target_stress_Pa"] * 1e-6,
-                    "floaters": int(r["floaters"]), "coordination": r["coordination"],
+                    "floaters": int(r["floaters"]), "floaters_frac": r.get("floaters_frac"),
+                    "clumped_share": r.get("clumped_share", 0.0),
+                    "clump_histogram": r.get("clump_histogram"),
+                    "grain_diameter_mm": 1e3 * r.get("grain_diameter_m", 0.0),
+                    "coordination": r["coordination"],
                     "ranks": a.np, "seconds": r["seconds"]}
             specimens.append(spec)
             print(json.dumps(spec))

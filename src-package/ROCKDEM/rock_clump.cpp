@@ -3,9 +3,10 @@
    (model.md section 5; Cho, Martin & Sego 2007, FISH function cl_clpgen).
 
    A one-off setup command. All disks of the group are gathered on rank 0 and sorted by tag,
-   the contact list (pairs closer than a gap tolerance) is walked in tag-pair order and the
-   stamping kernel (physics/clump.h) assigns clumps; rank 0 broadcasts the result. Nothing
-   depends on the rank count or the storage order, so 1 and N ranks give the same clumps.
+   the contact list (pairs closer than a gap tolerance) is walked in a seeded random order
+   (or in tag-pair order) and the stamping kernel (physics/clump.h) assigns clumps; rank 0
+   broadcasts the result. Nothing depends on the rank count or the storage order, so 1 and N
+   ranks give the same clumps.
 
    Molecule ids: clump c gets molecule id c (1..Nc, in stamping order); every free disk gets
    a unique id Nc+1, Nc+2, ... in tag order (so `neigh_modify exclude molecule/intra all` never
@@ -33,6 +34,8 @@
 #include "memory.h"
 #include "neighbor.h"
 #include "variable.h"
+#include "rock_gather.h"
+#include "rock_variables.h"
 
 #include "physics/clump.h"
 
@@ -66,8 +69,14 @@ enum {
   S_EXTENT,
   S_MAXMEMBERS,
   S_MEANMEMBERS,
+  S_SHARE,
+  S_NGRAINS,
+  S_GRAINDIAM,
+  S_RETAKEN,
   NS
 };
+// clump-size histogram broadcast after the summary: sizes 1..HMAX-1, the last bin HMAX and more
+constexpr int HMAX = 64;
 
 inline int image_x(imageint im)
 {
@@ -94,6 +103,7 @@ RockClump::RockClump(LAMMPS *lmp) : Command(lmp) {}
 
 /* ----------------------------------------------------------------------
    rock/clump group-ID radius R [sd S] seed N [fraction F] [gap G] [select centre|overlap]
+              [order random|tag] [retake yes|no] [max N]
               [mode clump|cluster] [infile FILE] [group NAME] [setup yes|no] [passes N]
 ------------------------------------------------------------------------- */
 
@@ -167,14 +177,28 @@ void RockClump::command(int narg, char **arg)
         sp.overlap = true;
       else
         error->all(FLERR, "Rock/clump: select must be centre or overlap, got '{}'", val);
+    } else if (key == "order") {
+      if (strcmp(val, "random") == 0)
+        sp.order = ROCKDEM::StampParams::RANDOM;
+      else if (strcmp(val, "tag") == 0)
+        sp.order = ROCKDEM::StampParams::TAG;
+      else
+        error->all(FLERR, "Rock/clump: order must be random or tag, got '{}'", val);
+    } else if (key == "retake") {
+      sp.retake = utils::logical(FLERR, val, false, lmp) != 0;
+    } else if (key == "max") {
+      sp.max_members = utils::inumeric(FLERR, val, false, lmp);
+      if (sp.max_members < 0)
+        error->all(FLERR, "Rock/clump: max must be >= 0 disks per clump (0: no cap), got {}",
+                   sp.max_members);
     } else if (key == "passes") {
       sp.max_passes = utils::inumeric(FLERR, val, false, lmp);
       if (sp.max_passes < 1)
         error->all(FLERR, "Rock/clump: passes must be >= 1, got {}", sp.max_passes);
     } else {
       error->all(FLERR,
-                 "Rock/clump: unknown keyword '{}' (valid: radius sd seed fraction gap select mode "
-                 "infile group setup passes)",
+                 "Rock/clump: unknown keyword '{}' (valid: radius sd seed fraction gap select order "
+                 "retake max mode infile group setup passes)",
                  key);
     }
     iarg += 2;
@@ -223,26 +247,12 @@ void RockClump::command(int narg, char **arg)
   if (badall)
     error->all(FLERR, "Rock/clump: {} disks of group {} have radius or mass <= 0", badall, arg[0]);
 
-  const int me = comm->me, nprocs = comm->nprocs;
-  std::vector<int> counts(nprocs), displs(nprocs);
-  int nsend = nmine * NG;
-  MPI_Gather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  int ntotal = 0;
-  if (me == 0) {
-    for (int p = 0; p < nprocs; p++) {
-      displs[p] = ntotal;
-      ntotal += counts[p];
-    }
-  }
-  std::vector<double> all(me == 0 ? std::max(ntotal, 1) : 1);
-  MPI_Gatherv(mine.data(), nsend, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-              0, world);
-
-  int n = ntotal / NG;
-  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  const int me = comm->me;
+  std::vector<double> all;
+  const int n = ROCKDEM_LMP::gather_records(lmp, mine, NG, all);
   if (n == 0) error->all(FLERR, "Rock/clump: group {} has no atoms", arg[0]);
 
-  std::vector<double> result((size_t) n * NR, 0.0), summary(NS, 0.0);
+  std::vector<double> result((size_t) n * NR, 0.0), summary(NS, 0.0), histogram(HMAX + 1, 0.0);
 
   if (me == 0) {
     // sort by tag: everything below is a function of the tags and coordinates only
@@ -316,6 +326,7 @@ void RockClump::command(int narg, char **arg)
       summary[S_PASSES] = res.passes;
       summary[S_STAMPS] = res.stamps;
       summary[S_NCONTACTS] = (double) contacts.size();
+      summary[S_RETAKEN] = res.retaken;
     }
 
     // members of each clump, in tag order
@@ -368,14 +379,13 @@ void RockClump::command(int narg, char **arg)
     }
 
     // mass properties, statistics, infile
-    double sumdiam = 0.0, maxextent = 0.0;
+    double maxextent = 0.0;
     std::vector<ROCKDEM::DiscBody> bodies(nc + 1);
     std::vector<ROCKDEM::DiscMomentum> moms(nc + 1);
     for (int c = 1; c <= nc; c++) {
       const auto &mb = members[c];
       const int sz = (int) mb.size();
       std::vector<double> m(sz), xx(sz), yy(sz), rr(sz), vx(sz), vy(sz), wz(sz);
-      double sumr2 = 0.0;
       for (int q = 0; q < sz; q++) {
         const int k = mb[q];
         m[q] = pm[k];
@@ -385,16 +395,17 @@ void RockClump::command(int narg, char **arg)
         vx[q] = pvx[k];
         vy[q] = pvy[k];
         wz[q] = pwz[k];
-        sumr2 += pr[k] * pr[k];
       }
       bodies[c] = ROCKDEM::disc_body(sz, m.data(), xx.data(), yy.data(), rr.data());
       moms[c] = ROCKDEM::disc_body_momentum(sz, m.data(), xx.data(), yy.data(), rr.data(),
                                             vx.data(), vy.data(), wz.data(), bodies[c]);
-      sumdiam += 2.0 * std::sqrt(sumr2);
       for (int a = 0; a < sz; a++)
         for (int b = a + 1; b < sz; b++)
           maxextent = std::max(maxextent, std::hypot(xx[a] - xx[b], yy[a] - yy[b]));
     }
+    const ROCKDEM::ClumpStats st = ROCKDEM::clump_stats(n, pr.data(), clump, nc);
+    for (int s = 1; s < (int) st.histogram.size(); s++)
+      histogram[std::min(s, HMAX)] += st.histogram[s];
 
     summary[S_NCLUMPS] = nc;
     summary[S_NRIGID] = nrigid;
@@ -402,10 +413,13 @@ void RockClump::command(int narg, char **arg)
     summary[S_NFREE] = n - nclumped;
     summary[S_NCLUMPED] = nclumped;
     summary[S_FRACTION] = double(nclumped) / n;
-    summary[S_DIAMETER] = nc > 0 ? sumdiam / nc : 0.0;
+    summary[S_DIAMETER] = st.clump_diameter;
     summary[S_EXTENT] = maxextent;
     summary[S_MAXMEMBERS] = maxmembers;
     summary[S_MEANMEMBERS] = nc > 0 ? double(nclumped) / nc : 0.0;
+    summary[S_SHARE] = st.share;
+    summary[S_NGRAINS] = st.ngrains;
+    summary[S_GRAINDIAM] = st.grain_diameter;
 
     if (!infile.empty()) {
       FILE *fp = fopen(infile.c_str(), "w");
@@ -435,6 +449,7 @@ void RockClump::command(int narg, char **arg)
 
   MPI_Bcast(result.data(), n * NR, MPI_DOUBLE, 0, world);
   MPI_Bcast(summary.data(), NS, MPI_DOUBLE, 0, world);
+  MPI_Bcast(histogram.data(), HMAX + 1, MPI_DOUBLE, 0, world);
 
   // apply: molecule ids, image flags, group of rigid clump members
 
@@ -449,21 +464,7 @@ void RockClump::command(int narg, char **arg)
       if (!existing && molecule[i] >= 1 && molecule[i] <= maxid) collide++;
       continue;
     }
-    // binary search of the tag in the (tag-sorted) result
-    int lo = 0, hi = n - 1, k = -1;
-    const double t = (double) tag[i];
-    while (lo <= hi) {
-      const int mid = (lo + hi) / 2;
-      const double tm = result[(size_t) mid * NR + R_TAG];
-      if (tm == t) {
-        k = mid;
-        break;
-      }
-      if (tm < t)
-        lo = mid + 1;
-      else
-        hi = mid - 1;
-    }
+    const int k = ROCKDEM_LMP::find_tag(result, n, NR, R_TAG, (double) tag[i]);
     if (k < 0) error->one(FLERR, "Rock/clump: internal error, atom {} not in result", tag[i]);
     const double *o = &result[(size_t) k * NR];
     molecule[i] = (tagint) o[R_MOL];
@@ -505,9 +506,19 @@ void RockClump::command(int narg, char **arg)
       {"rock_clump_n", summary[S_NCLUMPS]},         {"rock_clump_rigid", summary[S_NRIGID]},
       {"rock_clump_single", summary[S_NSINGLE]},    {"rock_clump_free", summary[S_NFREE]},
       {"rock_clump_fraction", summary[S_FRACTION]}, {"rock_clump_diameter", summary[S_DIAMETER]},
-      {"rock_clump_extent", summary[S_EXTENT]}};
+      {"rock_clump_extent", summary[S_EXTENT]},     {"rock_clump_share", summary[S_SHARE]},
+      {"rock_clump_grains", summary[S_NGRAINS]},    {"rock_clump_grain_diameter", summary[S_GRAINDIAM]},
+      {"rock_clump_max", summary[S_MAXMEMBERS]}};
   for (const auto &kv : vars)
-    input->variable->set(fmt::format("{} internal {:.17g}", kv.first, kv.second));
+    ROCKDEM_LMP::set_internal(lmp, kv.first, kv.second);
+  // the histogram as "size:count" items, e.g. "1:640,2:150,3:60,4:12" (64+: 64 or more)
+  std::string hist;
+  for (int s = 1; s <= HMAX; s++)
+    if (histogram[s] > 0.0)
+      hist += fmt::format("{}{}{}:{}", hist.empty() ? "" : ",", s, s == HMAX ? "+" : "",
+                          (bigint) histogram[s]);
+  if (hist.empty()) hist = "none";
+  input->variable->set(fmt::format("rock_clump_histogram string {}", hist));
 
   if (me == 0) {
     std::string msg;
@@ -532,6 +543,16 @@ void RockClump::command(int narg, char **arg)
         "  mean {} diameter {:.6g} (area-equivalent 2 sqrt(sum R^2)), largest centre span "
         "{:.6g}\n",
         what, summary[S_DIAMETER], extent);
+    msg += fmt::format(
+        "  grains (2 or more disks): {}, holding a share {:.6g} of the disks, mean grain "
+        "diameter {:.6g}\n  {} sizes (disks:count) {}\n",
+        (bigint) summary[S_NGRAINS], summary[S_SHARE], summary[S_GRAINDIAM], what, hist);
+    if (!existing)
+      msg += fmt::format("  order {}, retake {}{}{}\n",
+                         sp.order == ROCKDEM::StampParams::RANDOM ? "random" : "tag",
+                         sp.retake ? "yes" : "no",
+                         sp.max_members > 0 ? fmt::format(", at most {} disks a clump", sp.max_members) : "",
+                         sp.retake ? fmt::format(", {} disks retaken", (bigint) summary[S_RETAKEN]) : "");
     if (!infile.empty()) msg += fmt::format("  wrote fix rigid/small infile {}\n", infile);
     if (!didsetup.empty()) msg += "  set " + didsetup + "\n";
     utils::logmesg(lmp, msg);

@@ -20,6 +20,7 @@
 #include "rock_bonds.h"
 #include "rock_checkpoint.h"
 #include "rock_clump.h"
+#include "rock_floaters.h"
 
 using namespace LAMMPS_NS;
 
@@ -79,6 +80,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &make_fix<FixRockNoRotate>, true);
   add(reg, lmp, handle, "command", "rock/clump", "ROCKDEM clumps and clusters by stamping",
       (void *) &make_command<RockClump>, false);
+  add(reg, lmp, handle, "command", "rock/floaters", "ROCKDEM floater elimination by growth",
+      (void *) &make_command<RockFloaters>, false);
   add(reg, lmp, handle, "fix", "rock/timestep", "ROCKDEM critical time step",
       (void *) &make_fix<FixRockTimestep>, true);
   add(reg, lmp, handle, "compute", "rock/circle", "ROCKDEM measurement circles",

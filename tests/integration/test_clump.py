@@ -85,6 +85,9 @@ def packing_deck(data, clump_args, after="", boundary="p p p"):
     return header(boundary=boundary) + f"""
 read_data {data} extra/bond/per/atom 8 extra/special/per/atom 8
 set type 1 density/disc {RHO}
+# no temperature in the thermo output: with the grains of the random stamping order the rigid
+# bodies remove more degrees of freedom than compute temp counts for these few disks
+thermo_style custom step atoms
 neighbor 1.0e-3 bin
 pair_style rock/contact
 pair_coeff * * {EC} {KRATIO} 0.5
@@ -248,6 +251,7 @@ def test_existing_mode_rebuilds_bodies_from_a_data_file(lmp, tmp_path):
 read_data {data} extra/bond/per/atom 8 extra/special/per/atom 8
 set type 1 density/disc {RHO}
 mass 1 1.0
+thermo_style custom step atoms    # no temperature (see packing_deck)
 neighbor 1.0e-3 bin
 pair_style rock/contact
 pair_coeff * * {EC} {KRATIO} 0.5
@@ -272,6 +276,7 @@ write_data moved.data
     second = header(boundary="p p p") + f"""
 pair_style rock/contact
 read_data {res1.dir / "moved.data"} extra/bond/per/atom 8 extra/special/per/atom 8
+thermo_style custom step atoms
 neighbor 1.0e-3 bin
 rock/clump all mode existing infile again.txt
 variable rig atom gmask(clumped)
@@ -407,6 +412,9 @@ def test_cluster_mode_retypes_intra_cluster_bonds(lmp, tmp_path):
     deck = header(boundary="p p p") + f"""
 read_data {data} extra/bond/per/atom 8 extra/special/per/atom 8
 set type 1 density/disc {RHO}
+# no temperature in the thermo output: with the grains of the random stamping order the rigid
+# bodies remove more degrees of freedom than compute temp counts for these few disks
+thermo_style custom step atoms
 neighbor 1.0e-3 bin
 pair_style rock/contact
 pair_coeff * * {EC} {KRATIO} 0.5
@@ -617,6 +625,17 @@ BAD_CASES = [
     ("mode-bad", _two() + GOOD + " mode rigid\n", C + r": mode must be clump, cluster or existing, got 'rigid'"),
     ("passes-zero", _two() + GOOD + " passes 0\n", C + r": passes must be >= 1, got 0"),
     ("select-bad", _two() + GOOD + " select edge\n", C + r": select must be centre or overlap, got 'edge'"),
+    ("order-bad", _two() + GOOD + " order spatial\n", C + r": order must be random or tag, got 'spatial'"),
+    ("retake-bad", _two() + GOOD + " retake maybe\n", r"Expected boolean parameter instead of 'maybe'"),
+    ("max-negative", _two() + GOOD + " max -2\n", C + r": max must be >= 0 disks per clump \(0: no cap\), got -2"),
+    ("floaters-no-group", _two() + "rock/floaters nogroup\n", r"Rock/floaters: group nogroup does not exist"),
+    ("floaters-contacts", _two() + "rock/floaters all contacts 0\n", r"Rock/floaters: contacts must be in \[1, 12\], got 0"),
+    ("floaters-overlap", _two() + "rock/floaters all overlap 0.5\n", r"Rock/floaters: overlap must be in \[0, 0.1\]"),
+    ("floaters-max", _two() + "rock/floaters all max 0\n", r"Rock/floaters: max must be in \(0, 1\]"),
+    ("floaters-box", _two() + "rock/floaters all box 1 0 0 1\n", r"Rock/floaters: box needs finite xlo < xhi and ylo < yhi"),
+    ("floaters-box-short", _two() + "rock/floaters all box 0 1 0\n", r"Illegal rock/floaters box command: missing argument"),
+    ("floaters-keyword", _two() + "rock/floaters all colour red\n", r"Rock/floaters: unknown keyword 'colour' \(valid: contacts overlap max box\)"),
+    ("floaters-3d", _two(dim=3) + "rock/floaters all\n", r"Rock/floaters requires a 2d simulation"),
     ("unknown-keyword", _two() + GOOD + " colour red\n", C + r": unknown keyword 'colour' \(valid: radius"),
     ("group-all", _two() + GOOD + " group all\n", C + r": group must not be 'all'"),
     ("group-same", _two() + "group g id 1 2\nrock/clump g radius 1e-3 seed 1 group g\n",

@@ -721,18 +721,64 @@ def test_summarize_contract_and_recovery():
     assert s["sigma_t_MPa"]["mean"] == pytest.approx(2.24, rel=0.03)
     assert s["E_GPa"]["mean"] == pytest.approx(2.51, rel=0.03)
     assert s["nu"]["mean"] == pytest.approx(0.3, rel=1e-6)
-    # each seed's peaks are scaled by 1 +- 1 %: c and phi move a little
-    assert s["c_MPa"]["mean"] == pytest.approx(2.9, rel=0.03)
-    assert s["phi_deg"]["mean"] == pytest.approx(36.1, abs=0.5)
+    # each seed's peaks are scaled by 1 +- 1 %: c and phi move a little. The least-squares
+    # line recovers the straight envelope; the headline pair is the Hoek-Brown equivalent of
+    # each seed's HB fit over 0..3 MPa
+    assert s["c_lsq_MPa"]["mean"] == pytest.approx(2.9, rel=0.03)
+    assert s["phi_lsq_deg"]["mean"] == pytest.approx(36.1, abs=0.5)
+    for row in s["envelope_per_seed"]:
+        c_hb, phi_hb = env.hb_equivalent_mc(row["hb_sigma_ci"], row["m_b"], 3.0)
+        assert row["c_MPa"] == pytest.approx(c_hb, rel=1e-12)
+        assert row["phi_deg"] == pytest.approx(phi_hb, rel=1e-12)
+        assert row["c_MPa"] != pytest.approx(row["c_lsq_MPa"], rel=1e-3)
+    assert s["c_MPa"]["mean"] == pytest.approx(
+        np.mean([r["c_MPa"] for r in s["envelope_per_seed"]]), rel=1e-12)
     assert s["c_MPa"]["n"] == 3 and s["sigma_c_MPa"]["sd"] > 0
     assert s["sigma_ci_MPa"]["mean"] < s["sigma_c_MPa"]["mean"]
     assert s["sigma_t_over_sigma_c"]["mean"] == pytest.approx(2.24 / a, rel=0.05)
     assert [r["sigma3_MPa"] for r in s["per_confinement"]] == [0.0, 1.0, 2.0, 3.0]
-    assert s["acceptance"]["phi_deg"]["pass"] is True
+    # a straight envelope read through a Hoek-Brown fit: the headline phi is off by more
+    # than the 3 deg of the acceptance, and the check says so
+    assert abs(s["phi_deg"]["mean"] - 36.1) > 3.0
+    assert s["acceptance"]["phi_deg"]["pass"] is False
     assert s["acceptance"]["E_GPa"]["pass"] is True
     # a linear (MC) envelope is not flagged non-linear
     assert s["envelope_nonlinear"] is False
     json.dumps(rp._clean(s))
+
+
+def test_hb_equivalent_mc_reference_values():
+    # the reference's sigma_ci and m_b over sigma3max = 3 MPa give its own c and phi
+    c, phi = env.hb_equivalent_mc(12.27, 5.48, 3.0)
+    assert c == pytest.approx(2.90, abs=0.005) and phi == pytest.approx(36.1, abs=0.05)
+    # and the package's pooled fit of the 15 x 30 mm ensemble (sigma_ci 10.82, m_b 5.67)
+    c, phi = env.hb_equivalent_mc(10.82, 5.67, 3.0)
+    assert c == pytest.approx(2.56, abs=0.005) and phi == pytest.approx(35.9, abs=0.05)
+    # a wider range averages flatter parts of the envelope: lower phi, higher c
+    c2, phi2 = env.hb_equivalent_mc(12.27, 5.48, 10.0)
+    assert phi2 < 36.1 - 3 and c2 > 2.9
+    # the equivalent line is a fit to the HB curve over sigma_t..sigma3max: it crosses the
+    # curve twice inside that range
+    a, b = env.mc_line(*env.hb_equivalent_mc(12.27, 5.48, 3.0))
+    xs = np.linspace(-env.hb_tensile_strength(12.27, 5.48), 3.0, 2001)
+    d = a + b * xs - env.hoek_brown(xs, 12.27, 5.48)
+    assert int(np.sum(np.diff(np.sign(d)) != 0)) == 2
+    for bad in ((0.0, 5.0, 3.0), (10.0, -1.0, 3.0), (10.0, 5.0, 0.0)):
+        with pytest.raises(lt.DerivationError, match="must be > 0"):
+            env.hb_equivalent_mc(*bad)
+
+
+def test_summarize_headline_c_phi_from_hoek_brown():
+    # peaks on the reference's own HB envelope at 0, 2, 3 MPa: the headline pair is its c, phi
+    tests = synthetic_campaign(hb=(12.27, 5.48), levels=(0.0, 2.0, 3.0))
+    s = rp.summarize(tests, set_name="sulfaset-clumped")
+    assert s["c_MPa"]["mean"] == pytest.approx(2.90, rel=0.02)
+    assert s["phi_deg"]["mean"] == pytest.approx(36.1, abs=0.3)
+    assert s["phi_lsq_deg"]["mean"] < s["phi_deg"]["mean"]
+    eq = s["envelope_pooled"]["hoek_brown_equivalent_mc"]
+    assert eq["sigma3_max"] == 3.0 and eq["phi_deg"] == pytest.approx(36.1, abs=0.3)
+    assert s["acceptance"]["phi_deg"]["pass"] is True
+    assert s["acceptance"]["c_MPa"]["pass"] is True
 
 
 def test_summarize_hb_ensemble_and_ldb_checks():
@@ -846,7 +892,7 @@ def test_cli_report_manifest(tmp_path):
     r = run_cli("report", m, "-o", tmp_path / "out", "--json-name", "calibration.json")
     assert r.returncode == 0, r.stderr
     j = json.loads((tmp_path / "out" / "calibration.json").read_text())
-    assert j["disks"] == 99 and j["seeds"] == 2 and j["c_MPa"]["mean"] == pytest.approx(
+    assert j["disks"] == 99 and j["seeds"] == 2 and j["c_lsq_MPa"]["mean"] == pytest.approx(
         2.9, rel=0.02)
     assert "UCS sigma_c" in r.stdout
     assert j["figures"][-1] == "crack_map_UCS_seed_1.png"

@@ -164,7 +164,7 @@ def test_analysis_contract(run1, tmp_path):
     d, r = run1
     s = ds.analyse_series([d], tmp_path, meta={"set": SET})
     doc = json.loads((tmp_path / "direct-shear.json").read_text())
-    assert {"c_MPa", "phi_deg", "runs"} <= set(doc)
+    assert {"c_MPa", "phi_deg", "c_ge_0p1_MPa", "phi_ge_0p1_deg", "runs"} <= set(doc)
     run = doc["runs"][0]
     for k in ds.CONTRACT_RUN_KEYS:
         assert k in run, k

@@ -2,8 +2,8 @@
 checkpoint and started again with the same runner.genesis call resumes from its last checkpoint
 and makes the specimen of an uninterrupted run of that call: the same data file, restart and
 clump files byte for byte, the same GENESIS values. The checkpoints fall at the ends of loop
-iterations in every phase (growth, servo, floaters, settling, repeated servo, settling after the
-release); an uninterrupted run goes through the same resume after each one (test_resume.py).
+iterations in every phase (growth, servo, floaters, settling, repeated servo, the last floater
+rounds, settling after the release); an uninterrupted run goes through the same resume after each one (test_resume.py).
 
 Small clumped specimen, checkpoints every 2000 steps: 10 x 20 mm of sulfaset-clumped take about
 100000 steps, about 45 checkpoints on one rank."""
@@ -20,13 +20,13 @@ CKPT = 2000
 VARS = "genesis-checkpoint.vars"
 # the checkpoint sites (labels in inputs/genesis.lmp) in the order the deck reaches them
 SITES = ("grow_next", "servo1", "float_next", "settle1_next", "reservo", "reservo_next",
-         "settle2_next")
+         "float2_next", "settle2_next")
 TIMING = ("seconds", "cpu_seconds")
 
 
-def call(out, ranks, seed=SEED, checkpoint=CKPT):
+def call(out, ranks, seed=SEED, checkpoint=CKPT, extra=""):
     return (f"runner.genesis({PSET!r}, {W!r}, {H!r}, {seed!r}, {str(out)!r}, "
-            f"checkpoint={checkpoint}, np_ranks={ranks}, quiet=True)")
+            f"checkpoint={checkpoint}, np_ranks={ranks}, quiet=True{extra})")
 
 
 def run_call(src):
@@ -59,18 +59,26 @@ def drop_timing(r):
     return {k: v for k, v in r.items() if k not in TIMING}
 
 
-@pytest.mark.parametrize("ranks,first,delay", [
-    (1, "grow_next", (0.05, 1.5)),        # any time after the first checkpoint
-    (1, "settle2_next", (0.0, 0.3)),      # after clumps and bonds: their restoration
-    (2, "float_next", (0.05, 1.0)),       # floaters, settling or repeated servo
+# the settling after the release is short (a quiet specimen): a checkpoint inside it needs a
+# tolerance of 0 (all 50 of its 1000-step iterations) and an interval below 1000 steps
+SHORT = 700
+TIGHT = 0.0    # settle for the loops' 50 iterations
+
+
+@pytest.mark.parametrize("ranks,first,delay,ckpt,extra", [
+    (1, "grow_next", (0.05, 1.5), CKPT, ""),    # any time after the first checkpoint
+    # after clumps and bonds: their restoration
+    (1, "settle2_next", (0.0, 0.3), SHORT, f", deck_vars={{'ke_rel': {TIGHT}}}"),
+    (2, "float_next", (0.05, 1.0), CKPT, ""),   # floaters, settling or repeated servo
 ])
-def test_genesis_kill_and_resume_matches_uninterrupted(tmp_path, ranks, first, delay):
+def test_genesis_kill_and_resume_matches_uninterrupted(tmp_path, ranks, first, delay, ckpt,
+                                                       extra):
     refdir, out = tmp_path / "ref", tmp_path / "killed"
-    ref = run_call(call(refdir, ranks))
+    ref = run_call(call(refdir, ranks, checkpoint=ckpt, extra=extra))
     sites = saved_sites((refdir / "genesis.log").read_text())
     print(f"{ranks} rank(s): {len(sites)} checkpoints, at", {s: sites.count(s) for s in SITES})
-    assert len(set(sites)) >= 5 and "settle2_next" in sites, "checkpoints in every phase"
-    src = call(out, ranks)
+    assert len(set(sites)) >= 5 and first in sites, "checkpoints in every phase"
+    src = call(out, ranks, checkpoint=ckpt, extra=extra)
     ckpt = kill_after_checkpoint(src, out, seed=ranks * 11 + len(first), vars_name=VARS,
                                  done="specimen.data", ready=past(first), delay=delay)
     at = site((out / VARS).read_text())
@@ -92,7 +100,7 @@ def test_cluster_genesis_resumes_after_release(tmp_path):
     settling sets up the integration of the disks alone."""
     def src(out):
         v = {"set": "ldb-parametric", "W": W, "H": H, "seed": 1, "out": str(out),
-             "clumps": "cluster", "p_clump_rad": 1.0e-3, "checkpoint": CKPT}
+             "clumps": "cluster", "p_clump_rad": 1.0e-3, "checkpoint": SHORT, "ke_rel": TIGHT}
         return f"runner.run_deck('genesis.lmp', {v!r}, {str(out)!r}, 'genesis.log', quiet=True)"
     refdir, out = tmp_path / "ref", tmp_path / "killed"
     ref = run_call(src(refdir))

@@ -43,6 +43,8 @@ def _cli(args, **kw):
     (TINY.replace("values: [0.0, 0.5]", "values: []"), "values must be a non-empty list"),
     (TINY + "colour: red\n", "unknown key(s) colour"),
     (TINY.replace("width_mm: 8", "width_mm: -8"), "width_mm must be > 0"),
+    (TINY + "genesis_vars: {p_rmin: {0.0: 5.5e-4}}\n", "genesis_vars.p_rmin gives no setting "
+     "for value(s) 0.5"),
 ])
 def test_bad_sweep_file(tmp_path, text, message):
     f = tmp_path / "bad.yaml"
@@ -53,6 +55,15 @@ def test_bad_sweep_file(tmp_path, text, message):
     p = _cli([str(f), "-o", str(tmp_path / "out")])
     out = p.communicate(timeout=60)[0]
     assert p.returncode != 0 and message in out
+
+
+def test_per_value_settings(tmp_path):
+    # a {value: setting} mapping gives each point its own setting (keys as numbers)
+    f = tmp_path / "map.yaml"
+    f.write_text(TINY + "genesis_vars: {p_rmin: {0: 5.5e-4, 0.50: 3.9e-4}, clump_max: \"{v}\"}\n")
+    s = sweep.load_spec(f)
+    assert sweep._fill(s["genesis_vars"], 0.0) == {"p_rmin": "0.00055", "clump_max": "0.0"}
+    assert sweep._fill(s["genesis_vars"], 0.5) == {"p_rmin": "0.00039", "clump_max": "0.5"}
 
 
 def test_missing_sweep_file(tmp_path):

@@ -272,6 +272,7 @@ TEST(ClumpStamp, VisitsContactsInTagOrder)
   StampParams sp;
   sp.radius = 1.2;
   sp.target = 1.0;
+  sp.order = StampParams::TAG;
   StampResult r = stamp(p, sp);
   EXPECT_EQ(r.nclumps, 3);
   EXPECT_EQ(by_tag(p, r), (std::vector<int>{-1, 1, 1, 2, 3}));
@@ -294,6 +295,7 @@ TEST(ClumpStamp, OverlapSelectsDisksTouchingTheStamp)
   sp.radius = 2.5;
   sp.target = 1.0;
   sp.overlap = true;
+  sp.order = StampParams::TAG;
   StampResult r = stamp(p, sp);
   EXPECT_EQ(by_tag(p, r), (std::vector<int>{-1, 1, 1, 1, 2}));
   sp.overlap = false;
@@ -313,6 +315,130 @@ TEST(ClumpStamp, OverlapSelectsDisksTouchingTheStamp)
   EXPECT_EQ(by_tag(p, stamp(p, sp)), (std::vector<int>{-1, 1, 1, 2, 3}));
   sp.radius = 2.001;
   EXPECT_EQ(by_tag(p, stamp(p, sp)), (std::vector<int>{-1, 1, 1, 1, 2}));
+}
+
+TEST(ClumpStamp, RandomOrderIsASeededPermutation)
+{
+  const Packing p = hex(12, 10, 1.0);
+  auto c = find_contacts(p.n(), p.x.data(), p.y.data(), p.r.data(), p.tag.data(), 1e-9, Box2D());
+  const auto a = random_order(c, p.tag.data(), 5);
+  ASSERT_EQ(a.size(), c.size());
+  // a permutation of the same tag pairs
+  auto key = [&](const ClumpContact &e) {
+    return std::make_pair(std::min(p.tag[e.i], p.tag[e.j]), std::max(p.tag[e.i], p.tag[e.j]));
+  };
+  std::set<std::pair<int64_t, int64_t>> sc, sa;
+  for (const auto &e : c) sc.insert(key(e));
+  for (const auto &e : a) sa.insert(key(e));
+  EXPECT_EQ(sc, sa);
+  EXPECT_EQ(sa.size(), a.size());
+  // not the tag order, and not spatially grouped: the first 20 visits touch 20 different
+  // lower tags (the tag order has at most 7 in a row of three contacts each)
+  std::set<int64_t> first;
+  for (int k = 0; k < 20; k++) first.insert(key(a[k]).first);
+  EXPECT_GE(first.size(), 15u);
+  // independent of the input order and of which end of a pair comes first
+  auto cs = c;
+  std::mt19937 g(1);
+  std::shuffle(cs.begin(), cs.end(), g);
+  for (auto &e : cs) std::swap(e.i, e.j);
+  const auto b = random_order(cs, p.tag.data(), 5);
+  for (size_t k = 0; k < a.size(); k++) EXPECT_EQ(key(a[k]), key(b[k]));
+  // another seed, another order
+  const auto d = random_order(c, p.tag.data(), 6);
+  int same = 0;
+  for (size_t k = 0; k < a.size(); k++) same += key(a[k]) == key(d[k]);
+  EXPECT_LT(same, (int) a.size() / 10);
+}
+
+TEST(ClumpStamp, RandomOrderMakesMoreGrainsThanTagOrder)
+{
+  // stamps a little larger than a disk (the sulfaset-clumped proportions, R 0.31 mm against
+  // stamps of 0.37 + 0.2 U mm): visited by tag, each disk's later contacts find at most one
+  // free disk, so most clumps hold one disk; a random order leaves grains of two and more
+  const Packing p = hex(30, 30, 1.0);
+  StampParams sp;
+  sp.radius = 1.2;
+  sp.sd = 0.65;
+  sp.seed = 3;
+  sp.order = StampParams::TAG;
+  const StampResult t = stamp(p, sp);
+  sp.order = StampParams::RANDOM;
+  const StampResult r = stamp(p, sp);
+  const ClumpStats st = clump_stats(p.n(), p.r.data(), t.clump, t.nclumps);
+  const ClumpStats sr = clump_stats(p.n(), p.r.data(), r.clump, r.nclumps);
+  EXPECT_TRUE(t.reached);
+  EXPECT_TRUE(r.reached);
+  EXPECT_GT(sr.share, st.share + 0.15) << st.share << " " << sr.share;
+  EXPECT_GT(sr.grain_diameter, 0.0);
+}
+
+TEST(ClumpStamp, RetakeMovesDisksToTheNewClump)
+{
+  // the row of 4 (centres 0, 2, 4, 6), stamps of 1.2 in tag order: (1,2) takes {1,2};
+  // with retake (2,3) takes 2 and 3 (2 leaves the first clump), (3,4) takes 3 and 4
+  Packing p = row4();
+  StampParams sp;
+  sp.radius = 1.2;
+  sp.target = 1.0;
+  sp.order = StampParams::TAG;
+  sp.retake = true;
+  const StampResult r = stamp(p, sp);
+  EXPECT_TRUE(r.reached);
+  EXPECT_EQ(r.nclumps, 3);
+  EXPECT_EQ(r.nclumped, 4);
+  EXPECT_EQ(r.retaken, 2);
+  EXPECT_EQ(by_tag(p, r), (std::vector<int>{-1, 1, 2, 3, 3}));
+  // a clump emptied by retakes disappears and the ids stay contiguous
+  Packing q = row4();
+  sp.radius = 3.5;    // (1,2) at x = 1 takes 1, 2, 3; (2,3) at x = 3 takes all four
+  sp.target = 1.0;
+  const StampResult w = stamp(q, sp);
+  EXPECT_EQ(by_tag(q, w), (std::vector<int>{-1, 1, 1, 1, 1}));
+  EXPECT_EQ(w.nclumps, 1);
+}
+
+TEST(ClumpStamp, MaxMembersTakesTheNearest)
+{
+  // a stamp of radius 10 at the first contact (x = 1) reaches all four disks (distances 1,
+  // 1, 3, 5): at most 3 members take the three nearest, the fourth gets the next stamp
+  Packing p = row4();
+  StampParams sp;
+  sp.radius = 10.0;
+  sp.target = 1.0;
+  sp.order = StampParams::TAG;
+  sp.max_members = 3;
+  const StampResult r = stamp(p, sp);
+  EXPECT_EQ(by_tag(p, r), (std::vector<int>{-1, 1, 1, 1, 2}));
+  // on a lattice, no clump exceeds the cap
+  const Packing h = hex(20, 20, 1.0);
+  sp.radius = 3.0;
+  sp.sd = 1.0;
+  sp.order = StampParams::RANDOM;
+  for (int cap : {1, 2, 4}) {
+    sp.max_members = cap;
+    const StampResult s = stamp(h, sp);
+    const ClumpStats st = clump_stats(h.n(), h.r.data(), s.clump, s.nclumps);
+    EXPECT_EQ(st.max_members, cap);
+    EXPECT_TRUE(s.reached);
+  }
+}
+
+TEST(ClumpStats, ShareHistogramAndDiameters)
+{
+  // 6 disks: clump 1 = {0, 1} (R 1, 1), clump 2 = {2} (R 2), clump 3 = {3, 4, 5} (R 1, 2, 2)
+  const std::vector<double> r = {1, 1, 2, 1, 2, 2};
+  const std::vector<int> c = {1, 1, 2, 3, 3, 3};
+  const ClumpStats st = clump_stats(6, r.data(), c, 3);
+  EXPECT_EQ(st.ngrains, 2);
+  EXPECT_EQ(st.in_grains, 5);
+  EXPECT_DOUBLE_EQ(st.share, 5.0 / 6.0);
+  EXPECT_EQ(st.histogram, (std::vector<int>{0, 1, 1, 1}));
+  EXPECT_DOUBLE_EQ(st.grain_diameter, 0.5 * (2 * std::sqrt(2.0) + 2 * 3.0));
+  EXPECT_DOUBLE_EQ(st.clump_diameter, (2 * std::sqrt(2.0) + 4.0 + 6.0) / 3.0);
+  // free disks (0) count in the denominator only
+  const std::vector<int> f = {1, 1, 0, 0, 0, 0};
+  EXPECT_DOUBLE_EQ(clump_stats(6, r.data(), f, 1).share, 2.0 / 6.0);
 }
 
 TEST(ClumpStamp, EachDiskInAtMostOneClumpAndIdsContiguous)

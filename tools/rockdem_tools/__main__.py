@@ -115,6 +115,16 @@ def _cmd_specimen(args):
     return 0
 
 
+def _nonneg_int(text):
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"{v} must be >= 0")
+    return v
+
+
 def _cmd_calibrate(args):
     from . import calibrate, report
     seeds = [int(s) for s in args.seeds.split(",")]
@@ -123,7 +133,10 @@ def _cmd_calibrate(args):
                                         sigma3s=sig3, speed=args.speed,
                                         braz_speed=args.braz_speed, jobs=args.jobs,
                                         json_name=args.json_name, jaws=args.jaws,
-                                        resume=args.resume, clump_select=args.clump_select)
+                                        resume=args.resume, clump_select=args.clump_select,
+                                        stamping={"clump_order": args.clump_order,
+                                                  "clump_retake": args.clump_retake == "yes",
+                                                  "clump_max": args.clump_max})
     print(f"wrote {args.outdir}/report.md ({wall:.0f} s)")
     return 0
 
@@ -247,7 +260,14 @@ def build_parser():
     cal.add_argument("--jaws", choices=("flat", "curved"), default="flat",
                      help="Brazilian platens: flat (the reference) or curved ISRM jaws")
     cal.add_argument("--clump-select", choices=("centre", "overlap"), default="centre",
-                     help="disks a clump stamp takes: centre inside it (model.md) or overlapping it")
+                     help="disks a clump stamp takes: centre inside it (doc/model.md) or overlapping it")
+    cal.add_argument("--clump-order", choices=("random", "tag"), default="random",
+                     help="order the stamps visit the contacts: a seeded random permutation "
+                          "(default) or sorted atom-ID pairs")
+    cal.add_argument("--clump-retake", choices=("no", "yes"), default="no",
+                     help="yes: a stamp takes disks already clumped too (they leave their clump)")
+    cal.add_argument("--clump-max", type=_nonneg_int, default=0,
+                     help="at most this many disks per clump (0: no cap)")
     cal.add_argument("--resume", action="store_true",
                      help="keep the specimens and tests a run into the same folder finished with "
                           "the same arguments (a changed --jaws reruns only the Brazilians)")

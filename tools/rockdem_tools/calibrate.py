@@ -13,7 +13,7 @@ ROOT = runner.ROOT
 
 def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.025,
               braz_speed=0.05, jobs=2, json_name=None, title=None, command=None, resume=False,
-              jaws="flat", clump_select="centre"):
+              jaws="flat", clump_select="centre", stamping=None):
     """Run the ensemble and write <out>/report.md and the summary JSON; returns the summary.
     resume=True keeps what a killed call with the same arguments had finished and resumes its
     tests from their checkpoints (runner.run_specimen_tests); False starts afresh."""
@@ -31,7 +31,7 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
         return runner.run_specimen_tests(pset, seed, width, height, out / f"seed{seed}",
                                          sigma3s=sigma3s, speed=speed, braz_speed=braz_speed,
                                          jobs=inner, resume=resume, jaws=jaws,
-                                         clump_select=clump_select)
+                                         clump_select=clump_select, stamping=stamping)
 
     with ThreadPoolExecutor(max_workers=max(1, outer)) as ex:
         runs = list(ex.map(one, seeds))
@@ -51,6 +51,7 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
     meta = {"set": pset, "seeds": len(seeds), "disks": float(sum(disks) / len(disks)),
             "width_mm": width * 1e3, "height_mm": height * 1e3, "platen_speed_m_s": speed,
             "brazilian_speed_m_s": braz_speed, "brazilian_jaws": jaws, "clump_select": clump_select,
+            "stamping": runner.stamping_vars(clump_select, **(stamping or {})),
             "sigma3_MPa": [s * 1e-6 for s in sigma3s],
             "genesis": [r["genesis"] for r in runs]}
     wall = time.time() - t0

@@ -409,8 +409,14 @@ def analyse_series(run_dirs, outdir, meta=None, json_name="direct-shear.json", p
         figs.append("cracks_circle.png")
         for r, _, cr, ranges in detail:
             r["figures"] = plot_run_stages(r, cr, ranges, outdir)
+    # the envelope over sigma_n >= 0.1 MPa: whether the lowest normal stresses bend it
+    hi = [r for r in runs if r["sigma_n_MPa"] >= 0.1 - 1e-9]
+    c1, phi1, r21 = fit_envelope([r["sigma_n_MPa"] for r in hi],
+                                 [r["peak_shear_MPa"] for r in hi]) \
+        if len({r["sigma_n_MPa"] for r in hi}) > 1 else (float("nan"), float("nan"), float("nan"))
     meta = dict(meta or {})
     summary = {"c_MPa": c, "phi_deg": phi, "envelope_r2": r2,
+               "c_ge_0p1_MPa": c1, "phi_ge_0p1_deg": phi1, "envelope_ge_0p1_r2": r21,
                "runs": [{k: r[k] for k in CONTRACT_RUN_KEYS} | {k: v for k, v in r.items()
                                                                if k not in CONTRACT_RUN_KEYS}
                         for r in runs]}
@@ -431,6 +437,10 @@ def report_markdown(s):
         L += ["- " + "; ".join(meta), ""]
     L += [f"Peak envelope (least squares): **c = {_fmt(s['c_MPa'])} MPa, "
           f"phi = {_fmt(s['phi_deg'])} deg** (r2 = {_fmt(s.get('envelope_r2'))}).", ""]
+    if s.get("c_ge_0p1_MPa") is not None and math.isfinite(s["c_ge_0p1_MPa"]):
+        L += [f"Over sigma_n >= 0.1 MPa only: c = {_fmt(s['c_ge_0p1_MPa'])} MPa, "
+              f"phi = {_fmt(s['phi_ge_0p1_deg'])} deg (r2 = "
+              f"{_fmt(s.get('envelope_ge_0p1_r2'))}).", ""]
     L += ["| sigma_n (MPa) | peak tau (MPa) | disp at peak (mm) | dilation at peak (um) | "
           "T/S cracks pre-peak | T/S post-peak | sigma3 at peak (MPa) | stop | s |",
           "|---|---|---|---|---|---|---|---|---|"]

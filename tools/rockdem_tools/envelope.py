@@ -101,6 +101,28 @@ def friction_angle_from_slope(b):
     return math.degrees(math.asin((b - 1.0) / (b + 1.0))) if b > 1.0 else float("nan")
 
 
+def hb_equivalent_mc(sigma_ci, m_b, sigma3_max, s=1.0, a=0.5):
+    """(c, phi_deg): the Mohr-Coulomb line equivalent to the Hoek-Brown envelope over
+    sigma_t < sigma3 < sigma3_max, by the closed forms of Hoek, Carranza-Torres and Corkum
+    (2002) that RocLab uses (doc/lab-tests.md, "Envelope"), with sigma3n = sigma3_max/sigma_ci:
+      k = 6 a m_b (s + m_b sigma3n)^(a-1)
+      sin phi = k / (2 (1+a)(2+a) + k)
+      c = sigma_ci ((1+2a) s + (1-a) m_b sigma3n) (s + m_b sigma3n)^(a-1)
+          / ((1+a)(2+a) sqrt(1 + k / ((1+a)(2+a))))
+    Units of c: those of sigma_ci. The reference's sigma_ci 12.27 MPa, m_b 5.48 over
+    sigma3_max 3 MPa give c 2.90 MPa, phi 36.1 deg."""
+    if not (sigma_ci > 0 and m_b > 0 and sigma3_max > 0 and s >= 0):
+        raise DerivationError(f"Hoek-Brown equivalent: sigma_ci = {sigma_ci}, m_b = {m_b} and "
+                              f"sigma3_max = {sigma3_max} must be > 0")
+    s3n = sigma3_max / sigma_ci
+    base = (s + m_b * s3n) ** (a - 1.0)
+    k = 6.0 * a * m_b * base
+    q = (1.0 + a) * (2.0 + a)
+    phi = math.degrees(math.asin(k / (2.0 * q + k)))
+    c = sigma_ci * ((1.0 + 2.0 * a) * s + (1.0 - a) * m_b * s3n) * base / (q * math.sqrt(1.0 + k / q))
+    return c, phi
+
+
 def hb_tangent_friction_angle(sigma3, sigma_ci, m_b):
     """Friction angle (deg) of the HB envelope's tangent at sigma3:
     d sigma1/d sigma3 = 1 + m_b / (2 sqrt(m_b sigma3/sigma_ci + 1))."""

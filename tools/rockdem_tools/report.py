@@ -76,8 +76,10 @@ QUANTITIES = [  # key, label, unit, format
     ("sigma_ci_MPa", "crack initiation sigma_ci (2 %)", "MPa", ".2f"),
     ("sigma_ci_over_sigma_c", "sigma_ci / sigma_c", "", ".3f"),
     ("lateral_strain_80", "lateral strain at 80 % of peak", "", ".3e"),
-    ("c_MPa", "cohesion c (MC)", "MPa", ".2f"),
-    ("phi_deg", "friction angle phi (MC)", "deg", ".1f"),
+    ("c_MPa", "cohesion c (Hoek-Brown equivalent)", "MPa", ".2f"),
+    ("phi_deg", "friction angle phi (Hoek-Brown equivalent)", "deg", ".1f"),
+    ("c_lsq_MPa", "cohesion c (least-squares line)", "MPa", ".2f"),
+    ("phi_lsq_deg", "friction angle phi (least-squares line)", "deg", ".1f"),
     ("m_b", "Hoek-Brown m_b (s = 1)", "", ".2f"),
     ("phi_low_deg", "secant friction angle, low confinement", "deg", ".1f"),
 ]
@@ -97,10 +99,13 @@ DEFINITIONS = [
     "increase.",
     "sigma_t = 2 Fmax / (pi D t), Fmax the peak platen force, D the disk diameter, t the "
     "thickness (forces per metre of thickness, t = 1 m).",
-    "Mohr-Coulomb: least squares of sigma1 = a + b sigma3 over the compression peaks, "
-    "sin phi = (b-1)/(b+1), c = a (1 - sin phi)/(2 cos phi). Hoek-Brown (s = 1): least "
-    "squares in sigma1 of sigma1 = sigma3 + sigma_ci sqrt(m_b sigma3/sigma_ci + 1), "
-    "sigma_ci = the UCS. Per seed, then mean +- sd over seeds.",
+    "Hoek-Brown (s = 1): least squares in sigma1 of sigma1 = sigma3 + sigma_ci "
+    "sqrt(m_b sigma3/sigma_ci + 1), sigma_ci = the UCS. Headline c and phi (as the reference "
+    "derived its own): the Mohr-Coulomb line equivalent to that Hoek-Brown envelope over "
+    "sigma_t < sigma3 < sigma3max, sigma3max the largest confinement tested (Hoek, "
+    "Carranza-Torres & Corkum 2002). Beside it, the least-squares line sigma1 = a + b sigma3 "
+    "through the compression peaks, sin phi = (b-1)/(b+1), c = a (1 - sin phi)/(2 cos phi). "
+    "Per seed, then mean +- sd over seeds.",
     "Secant friction angle at low confinement: from the mean peaks at the two lowest "
     "confinements (the UCS and the first confined level), phi = asin((b-1)/(b+1)) with "
     "b = d sigma1/d sigma3.",
@@ -199,7 +204,7 @@ def seed_envelopes(tests, include_tension=False):
             continue
         try:
             mc = env.fit_mohr_coulomb(s3, s1, sig_t, include_tension)
-            row.update(c_MPa=mc.c, phi_deg=mc.phi_deg, mc_r2=mc.r2, mc_rms=mc.rms)
+            row.update(c_lsq_MPa=mc.c, phi_lsq_deg=mc.phi_deg, mc_r2=mc.r2, mc_rms=mc.rms)
         except lt.DerivationError as e:
             row["mc_error"] = str(e)
         ucs = env.uniaxial_strength(s3, s1)
@@ -211,6 +216,8 @@ def seed_envelopes(tests, include_tension=False):
                 hb = env.fit_hoek_brown(s3, s1, free_sigma_ci=True, sigma_t=sig_t,
                                         include_tension=include_tension)
             row.update(m_b=hb.m_b, hb_sigma_ci=hb.sigma_ci, hb_r2=hb.r2, hb_rms=hb.rms)
+            c_hb, phi_hb = env.hb_equivalent_mc(hb.sigma_ci, hb.m_b, float(np.max(s3)), hb.s)
+            row.update(c_MPa=c_hb, phi_deg=phi_hb, sigma3_max_MPa=float(np.max(s3)))
         except lt.DerivationError as e:
             row["hb_error"] = str(e)
         sec = env.secant_friction_angles(s3, s1)
@@ -287,6 +294,15 @@ def summarize(tests, meta=None, set_name=None, include_tension=False):
         "nu": stats(dv(ucs, "nu")),
         "sigma_ci_MPa": stats(dv(ucs, "sigma_ci_MPa")),
     }
+    # the specimens: grain share and floaters (from the genesis records in meta)
+    gens = [g for g in (meta.get("genesis") or []) if isinstance(g, dict)]
+    shares = [g.get("clumped_share") for g in gens if g.get("clumped_share") is not None]
+    s["clumped_share"] = stats(shares)
+    fl = [g.get("floaters_frac") if g.get("floaters_frac") is not None else
+          (g["floaters"] / g["disks"] if g.get("floaters") is not None and g.get("disks") else None)
+          for g in gens]
+    fl = [f for f in fl if f is not None]
+    s["floaters_max_frac"] = float(max(fl)) if fl else None
     s["E_secant_GPa"] = stats(dv(ucs, "E_secant_GPa"))
     s["nu_secant"] = stats(dv(ucs, "nu_secant"))
     s["sigma_ci_over_sigma_c"] = stats(dv(ucs, "sigma_ci_ratio"))
@@ -308,8 +324,12 @@ def summarize(tests, meta=None, set_name=None, include_tension=False):
     # per-seed envelopes -> c, phi, m_b statistics
     per_seed = seed_envelopes(tests, include_tension)
     s["envelope_per_seed"] = per_seed
-    for key in ("c_MPa", "phi_deg", "m_b", "phi_low_deg", "phi_high_deg"):
+    for key in ("c_MPa", "phi_deg", "c_lsq_MPa", "phi_lsq_deg", "m_b", "phi_low_deg",
+                "phi_high_deg"):
         s[key] = stats([r.get(key) for r in per_seed])
+    s["c_phi_definition"] = ("c_MPa, phi_deg: Mohr-Coulomb equivalent of each seed's Hoek-Brown "
+                             "fit over sigma_t..sigma3max (Hoek et al. 2002); c_lsq_MPa, "
+                             "phi_lsq_deg: least-squares line through the seed's peaks")
     s["include_tension_in_fits"] = bool(include_tension)
 
     # pooled envelope over all peaks
@@ -322,6 +342,15 @@ def summarize(tests, meta=None, set_name=None, include_tension=False):
             else None
     except lt.DerivationError as e:
         s["envelope_pooled"] = {"error": str(e)}
+    hbp = (s["envelope_pooled"] or {}).get("hoek_brown")
+    if hbp:
+        try:
+            c_hb, phi_hb = env.hb_equivalent_mc(hbp["sigma_ci"], hbp["m_b"], float(np.max(s3)),
+                                                hbp.get("s", 1.0))
+            s["envelope_pooled"]["hoek_brown_equivalent_mc"] = {
+                "c": c_hb, "phi_deg": phi_hb, "sigma3_max": float(np.max(s3))}
+        except lt.DerivationError as e:
+            s["envelope_pooled"]["hoek_brown_equivalent_mc"] = {"error": str(e)}
     nl = (s["envelope_pooled"] or {}).get("nonlinearity")
     s["envelope_nonlinear"] = None if nl is None else nl["nonlinear"]
 

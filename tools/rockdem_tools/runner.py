@@ -10,6 +10,7 @@ run_specimen_tests(resume=True) also keeps what a killed call had finished: the 
 (genesis.json) and each finished test (result.json), when their arguments are the same.
 
 The environment comes from `tools/rockdem env` (ROCKDEM_LMP, LAMMPS_PLUGIN_PATH, ...)."""
+import hashlib
 import json
 import os
 import re
@@ -114,16 +115,46 @@ def _has_checkpoint(workdir):
                for p in Path(workdir).glob("*checkpoint.vars") if p.is_file())
 
 
-def genesis(pset, width, height, seed, out, checkpoint=None, clump_select="centre", **kw):
+STAMPING_DEFAULTS = {"clump_select": "centre", "clump_order": "random", "clump_retake": "no",
+                     "clump_max": 0}
+
+
+def stamping_vars(clump_select="centre", clump_order="random", clump_retake=False, clump_max=0):
+    """The genesis deck's stamping variables that differ from its defaults (rock/clump select,
+    order, retake, max), checked."""
+    if clump_select not in ("centre", "overlap"):
+        raise RunError(f"clump_select = {clump_select!r} must be 'centre' or 'overlap'")
+    if clump_order not in ("random", "tag"):
+        raise RunError(f"clump_order = {clump_order!r} must be 'random' or 'tag'")
+    if int(clump_max) < 0:
+        raise RunError(f"clump_max = {clump_max} must be >= 0 (0: no cap)")
+    v = {"clump_select": clump_select, "clump_order": clump_order,
+         "clump_retake": "yes" if clump_retake else "no", "clump_max": int(clump_max)}
+    return {k: x for k, x in v.items() if x != STAMPING_DEFAULTS[k]}
+
+
+def genesis_decks_hash():
+    """A hash of the genesis decks: a specimen made by other decks is not reused."""
+    h = hashlib.sha256()
+    for name in ("genesis.lmp", "genesis_servo.lmp", "genesis_clumps.lmp",
+                 "genesis_checkpoint.lmp"):
+        h.update((INPUTS / name).read_bytes())
+    return h.hexdigest()[:16]
+
+
+def genesis(pset, width, height, seed, out, checkpoint=None, clump_select="centre",
+            stamping=None, deck_vars=None, **kw):
     """Make a specimen in out/ (data file, restart, log) and its report (specimen.json/png).
     checkpoint: as for compression (None: the deck's default; 0: none); a killed call made
     again resumes from its last checkpoint and makes the same specimen. clump_select: which
-    disks a clump stamp takes (rock/clump select: centre or overlap)."""
+    disks a clump stamp takes (rock/clump select: centre or overlap); stamping: further
+    stamping_vars (clump_order, clump_retake, clump_max); deck_vars: other -var settings of
+    inputs/genesis.lmp (e.g. ke_rel, the settling tolerance)."""
     from . import specimen
     v = _checkpoint_vars({"set": pset, "W": width, "H": height, "seed": seed, "out": out},
                          checkpoint)
-    if clump_select != "centre":
-        v["clump_select"] = clump_select
+    v.update(stamping_vars(clump_select, **(stamping or {})))
+    v.update(deck_vars or {})
     r = run_deck("genesis.lmp", v, out, "genesis.log", label=f"genesis {pset} seed {seed}", **kw)
     r["report"] = specimen.report(out)
     return r
@@ -168,7 +199,7 @@ def _store(path, key, results):
 
 def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.025,
                        braz_speed=0.05, jobs=1, quiet=False, resume=True, checkpoint=None,
-                       jaws="flat", clump_select="centre"):
+                       jaws="flat", clump_select="centre", stamping=None):
     """Genesis, then every compression test and the Brazilian on that specimen.
     Returns {'genesis': {...}, 'tests': [{'kind', 'sigma3', 'dir', 'results'}...]}.
     resume: a call killed part way and made again with the same arguments keeps the specimen
@@ -180,19 +211,16 @@ def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), 
     out = Path(out)
     spec_dir = out / "specimen"
     spec = spec_dir / "specimen.restart"
-    if clump_select not in ("centre", "overlap"):
-        raise RunError(f"clump_select = {clump_select!r} must be 'centre' or 'overlap'")
     gkey = {"set": pset, "width": width, "height": height, "seed": seed,
-            "params": read_parameters(pset)}
-    if clump_select != "centre":
-        gkey["clump_select"] = clump_select    # centre keeps the key of the earlier runs
+            "params": read_parameters(pset), "decks": genesis_decks_hash()}
+    gkey.update(stamping_vars(clump_select, **(stamping or {})))
     g = _reuse(spec_dir / "genesis.json", gkey) if resume and spec.exists() else None
     if g is None:
         if not resume:
             for f in spec_dir.glob("genesis-checkpoint*"):
                 f.unlink()
         g = genesis(pset, width, height, seed, spec_dir, quiet=quiet, checkpoint=checkpoint,
-                    clump_select=clump_select)
+                    clump_select=clump_select, stamping=stamping)
         _store(spec_dir / "genesis.json", gkey, g)
     jobs_list = [("compression", s3, out / (f"ucs" if s3 == 0 else f"biaxial-{s3 / 1e6:g}MPa"))
                  for s3 in sigma3s] + [("brazilian", 0.0,

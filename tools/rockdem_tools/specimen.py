@@ -81,6 +81,7 @@ def summarize(atoms, bonds, genesis=None):
     hist = {int(k): int(v) for k, v in zip(*np.unique(sizes, return_counts=True))} if len(sizes) else {}
     out = {"disks": int(len(atoms)), "clumps": int(len(multi)),
            "disks_in_clumps": int(in_clump.sum()), "free_disks": int((~in_clump).sum()),
+           "clumped_share": float(in_clump.sum()) / max(len(atoms), 1),
            "bonds": int(len(bonds)),
            "bonds_per_disk": 2.0 * len(bonds) / max(len(atoms), 1),
            "clump_size_histogram": hist,
@@ -91,7 +92,8 @@ def summarize(atoms, bonds, genesis=None):
            "radius_max_mm": float(atoms["d"].max() / 2 * 1e3)}
     if genesis:
         for k in ("porosity", "target_porosity", "isotropic_stress_Pa", "target_stress_Pa",
-                  "floaters", "coordination", "seconds", "set", "seed", "width_m", "height_m"):
+                  "floaters", "floaters_frac", "coordination", "seconds", "set", "seed",
+                  "width_m", "height_m", "clump_order", "clump_retake", "clump_max"):
             if k in genesis:
                 out[k] = genesis[k]
     return out

@@ -7,7 +7,8 @@ the tests and the seeds per point:
     base: ldb-parametric            # inputs/params/<base>.lmp
     parameter: mu                   # label of the varied parameter
     values: [0.0, 0.3, 0.6, 0.9]
-    vars: {p_mu: "{v}"}             # -var settings per point, "{v}" = the value
+    vars: {p_mu: "{v}"}             # -var settings per point, "{v}" = the value; a mapping
+                                    # {value: setting} gives each point its own setting
     genesis_vars: {}                # extra -var for genesis only (same templating)
     test_vars: {}                   # extra -var for the test decks only
     tests: [ucs, brazilian]         # and/or biaxial:<sigma3 MPa>
@@ -98,14 +99,35 @@ def check_spec(spec, where="sweep"):
     for k in ("vars", "genesis_vars", "test_vars"):
         if not isinstance(s[k], dict):
             raise ToolError(f"{where}: {k} must be a mapping of -var names to values")
+        for name, val in s[k].items():
+            if isinstance(val, dict):
+                lost = [v for v in s["values"] if _lookup(val, v) is None]
+                if lost:
+                    raise ToolError(f"{where}: {k}.{name} gives no setting for value(s) "
+                                    f"{', '.join(map(str, lost))}")
     for k in ("width_mm", "height_mm", "speed_m_s", "braz_speed_m_s"):
         if not float(s[k]) > 0:
             raise ToolError(f"{where}: {k} must be > 0, got {s[k]}")
     return s
 
 
+def _lookup(mapping, v):
+    """The setting of value v in a {value: setting} mapping (keys compared as numbers where
+    they are numbers, as YAML reads 1.0e-3 and 0.001 alike), else None."""
+    for key, val in mapping.items():
+        if key == v or str(key) == str(v):
+            return val
+        try:
+            if float(key) == float(v):
+                return val
+        except (TypeError, ValueError):
+            pass
+    return None
+
+
 def _fill(template, v):
-    return {k: str(val).replace("{v}", str(v)) for k, val in template.items()}
+    return {k: str(_lookup(val, v) if isinstance(val, dict) else val).replace("{v}", str(v))
+            for k, val in template.items()}
 
 
 def value_label(v):

@@ -1,4 +1,4 @@
-/* ROCKDEM: rigid clumps of disks (model.md section 5), LAMMPS-free.
+/* ROCKDEM: rigid clumps of disks (doc/command_rock_clump.rst), LAMMPS-free.
 
    - find_contacts: every pair of disks closer than a gap tolerance, in the order of their
      sorted tag pairs (so the result does not depend on how the particles are stored);
@@ -9,15 +9,22 @@
      stop as soon as the clumped fraction reaches the target. The list is walked again (new
      draws) while it is not reached, as the reference's outer loop does; it ends early when
      a pass clumped nobody and no free particle lies within the largest possible stamp of
-     any contact point (the target is then out of reach), or after max_passes walks;
+     any contact point (the target is then out of reach), or after max_passes walks.
+     Visiting order: a seeded random permutation of the contacts (default; PFC2D walks its
+     contacts in the order they were made, which has no spatial order) or the sorted tag
+     pairs. Options: retake (a stamp takes clumped particles too; they leave their old
+     clump) and max_members (a stamp takes at most that many particles, the nearest first);
+   - clump_stats: the share of particles in clumps of two or more, the size histogram and
+     the mean grain diameter;
    - disc_body: mass properties of a clump of disks of one thickness: mass = sum of the
      member masses (the reference convention: overlaps are counted twice, not removed),
      centroid = mass-weighted mean of the centres, inertia = sum of the disc inertias
      plus parallel-axis terms, as the 3x3 tensor fix rigid/small reads.
 
    The stamp radius of contact (a, b) on pass k is uniform01(seed, min tag, max tag,
-   STREAM_CLUMP_RADIUS, k): a pure function of the seed and the two tags, so the clumps do
-   not depend on the rank count or the storage order. */
+   STREAM_CLUMP_RADIUS, k) and its place in the random order a hash of (seed, min tag,
+   max tag, STREAM_CLUMP_ORDER): pure functions of the seed and the two tags, so the clumps
+   do not depend on the rank count or the storage order. */
 
 #ifndef ROCKDEM_PHYSICS_CLUMP_H
 #define ROCKDEM_PHYSICS_CLUMP_H
@@ -32,6 +39,7 @@
 namespace ROCKDEM {
 
 static constexpr uint64_t STREAM_CLUMP_RADIUS = 3;    // bond strengths use streams 1, 2
+static constexpr uint64_t STREAM_CLUMP_ORDER = 4;
 
 // a 2D box, periodic or not in x and y (lo and length are used only where periodic)
 struct Box2D {
@@ -205,6 +213,9 @@ struct StampParams {
   uint64_t seed = 1;
   int max_passes = 1000;    // safety bound on walks of the contact list
   bool overlap = false;     // members: disks overlapping the stamp (false: centre inside it)
+  enum Order { RANDOM, TAG } order = RANDOM;    // visiting order of the contacts
+  bool retake = false;      // a stamp takes clumped particles too (they leave their clump)
+  int max_members = 0;      // at most this many particles per stamp, nearest first (0: any)
 };
 
 struct StampResult {
@@ -213,6 +224,7 @@ struct StampResult {
   int nclumped = 0;
   int passes = 0;          // walks of the contact list begun
   int stamps = 0;          // contact points visited (stamp radii drawn)
+  int retaken = 0;         // particles moved from one clump to another (retake)
   bool reached = false;    // clumped fraction >= target
   double fraction(int n) const { return n > 0 ? double(nclumped) / n : 0.0; }
 };
@@ -224,9 +236,52 @@ inline double stamp_radius(const StampParams &p, int64_t ta, int64_t tb, int pas
   return p.radius + p.sd * uniform01(p.seed, lo, hi, STREAM_CLUMP_RADIUS, (uint64_t) pass);
 }
 
-// the contacts are visited in the order given (find_contacts: sorted by tag pair)
+// the contacts in a seeded random permutation: sorted by a hash of (seed, tag pair), ties
+// (never seen in practice) by the tag pair, so the order is a function of the seed and tags
+inline std::vector<ClumpContact> random_order(const std::vector<ClumpContact> &c,
+                                              const int64_t *tag, uint64_t seed)
+{
+  struct Keyed {
+    uint64_t key;
+    int64_t lo, hi;
+    ClumpContact c;
+  };
+  std::vector<Keyed> k;
+  k.reserve(c.size());
+  for (const auto &e : c) {
+    const int64_t lo = std::min(tag[e.i], tag[e.j]), hi = std::max(tag[e.i], tag[e.j]);
+    k.push_back({hash_key(seed, (uint64_t) lo, (uint64_t) hi, STREAM_CLUMP_ORDER, 0), lo, hi, e});
+  }
+  std::sort(k.begin(), k.end(), [](const Keyed &a, const Keyed &b) {
+    if (a.key != b.key) return a.key < b.key;
+    if (a.lo != b.lo) return a.lo < b.lo;
+    return a.hi < b.hi;
+  });
+  std::vector<ClumpContact> out;
+  out.reserve(c.size());
+  for (const auto &e : k) out.push_back(e.c);
+  return out;
+}
+
+// clump ids renumbered 1..nclumps in order of creation, dropping clumps emptied by retakes
+inline StampResult &compact_clumps(StampResult &res)
+{
+  int top = 0;
+  for (int c : res.clump) top = std::max(top, c);
+  std::vector<int> used(top + 1, 0), id(top + 1, 0);
+  for (int c : res.clump) used[c] = 1;
+  int nc = 0;
+  for (int c = 1; c <= top; c++)
+    if (used[c]) id[c] = ++nc;
+  for (int &c : res.clump) c = id[c];
+  res.nclumps = nc;
+  return res;
+}
+
+// the contacts are visited in the order given (order TAG; find_contacts sorts by tag pair)
+// or in random_order (order RANDOM)
 inline StampResult stamp_clumps(int n, const double *x, const double *y, const double *r,
-                                const int64_t *tag, const std::vector<ClumpContact> &contacts,
+                                const int64_t *tag, const std::vector<ClumpContact> &contacts_in,
                                 const StampParams &p, const Box2D &box)
 {
   StampResult res;
@@ -238,20 +293,31 @@ inline StampResult stamp_clumps(int n, const double *x, const double *y, const d
     res.reached = (n > 0);
     return res;
   }
-  if (contacts.empty()) return res;
+  if (contacts_in.empty()) return res;
+  const std::vector<ClumpContact> shuffled =
+      (p.order == StampParams::RANDOM) ? random_order(contacts_in, tag, p.seed)
+                                       : std::vector<ClumpContact>();
+  const std::vector<ClumpContact> &contacts =
+      (p.order == StampParams::RANDOM) ? shuffled : contacts_in;
+  std::vector<int> size(1, 0);    // members of each clump (index 0 unused)
   double rdisk_max = 0.0;
   for (int k = 0; k < n; k++) rdisk_max = std::max(rdisk_max, r[k]);
   // the farthest centre a stamp can take
   const double rmax_stamp = p.radius + std::max(p.sd, 0.0) + (p.overlap ? rdisk_max : 0.0);
   DiskGrid grid(n, x, y, rmax_stamp, box);
-  std::vector<int> members;
+  struct Candidate {
+    double d2;
+    int64_t tag;
+    int k;
+  };
+  std::vector<Candidate> members;
   for (int pass = 0; pass < p.max_passes; pass++) {
     res.passes++;
     const int before = res.nclumped;
     for (const auto &c : contacts) {
       if (reached()) {
         res.reached = true;
-        return res;
+        return compact_clumps(res);
       }
       const double rs = stamp_radius(p, tag[c.i], tag[c.j], pass);
       res.stamps++;
@@ -259,22 +325,44 @@ inline StampResult stamp_clumps(int n, const double *x, const double *y, const d
       contact_point(x[c.i], y[c.i], r[c.i], x[c.j], y[c.j], r[c.j], box, cx, cy);
       members.clear();
       grid.for_each_within(cx, cy, p.overlap ? rs + rdisk_max : rs, [&](int k) {
-        if (res.clump[k] != 0) return;
-        if (p.overlap) {
-          double dx = x[k] - cx, dy = y[k] - cy;
-          box.min_image(dx, dy);
-          if (dx * dx + dy * dy >= (rs + r[k]) * (rs + r[k])) return;
-        }
-        members.push_back(k);
+        if (res.clump[k] != 0 && !p.retake) return;
+        double dx = x[k] - cx, dy = y[k] - cy;
+        box.min_image(dx, dy);
+        const double d2 = dx * dx + dy * dy;
+        if (p.overlap && d2 >= (rs + r[k]) * (rs + r[k])) return;
+        members.push_back({d2, tag[k], k});
       });
       if (members.empty()) continue;
+      if (p.max_members > 0 && (int) members.size() > p.max_members) {
+        std::sort(members.begin(), members.end(), [](const Candidate &a, const Candidate &b) {
+          return a.d2 != b.d2 ? a.d2 < b.d2 : a.tag < b.tag;
+        });
+        members.resize(p.max_members);
+      }
+      // a stamp that would only re-take one clump whole changes nothing: skip it
+      if (p.retake) {
+        const int c0 = res.clump[members[0].k];
+        bool same = c0 != 0 && size[c0] == (int) members.size();
+        for (const auto &m : members) same = same && res.clump[m.k] == c0;
+        if (same) continue;
+      }
       res.nclumps++;
-      for (int k : members) res.clump[k] = res.nclumps;
-      res.nclumped += (int) members.size();
+      size.push_back(0);
+      for (const auto &m : members) {
+        int &ck = res.clump[m.k];
+        if (ck != 0) {
+          size[ck]--;
+          res.retaken++;
+        } else {
+          res.nclumped++;
+        }
+        ck = res.nclumps;
+        size[ck]++;
+      }
     }
     if (reached()) {
       res.reached = true;
-      return res;
+      return compact_clumps(res);
     }
     if (res.nclumped == before) {
       // a whole pass clumped nobody: go on only if some free particle is within the
@@ -291,7 +379,48 @@ inline StampResult stamp_clumps(int n, const double *x, const double *y, const d
       if (!reachable) break;
     }
   }
-  return res;
+  return compact_clumps(res);
+}
+
+// grains: clumps of two or more particles (a one-disk clump is dynamically a free disk)
+struct ClumpStats {
+  int nclumps = 0, ngrains = 0, in_grains = 0, max_members = 0;
+  double share = 0.0;             // particles in grains / all particles
+  double grain_diameter = 0.0;    // mean area-equivalent diameter 2 sqrt(sum R^2) of the grains
+  double clump_diameter = 0.0;    // the same over all clumps, one-disk clumps included
+  std::vector<int> histogram;     // histogram[s] = clumps of s particles (s >= 1)
+};
+
+inline ClumpStats clump_stats(int n, const double *r, const std::vector<int> &clump, int nclumps)
+{
+  ClumpStats st;
+  st.nclumps = nclumps;
+  std::vector<int> size(nclumps + 1, 0);
+  std::vector<double> r2(nclumps + 1, 0.0);
+  for (int k = 0; k < n; k++) {
+    const int c = clump[k];
+    if (c <= 0 || c > nclumps) continue;
+    size[c]++;
+    r2[c] += r[k] * r[k];
+  }
+  double dg = 0.0, dc = 0.0;
+  for (int c = 1; c <= nclumps; c++) st.max_members = std::max(st.max_members, size[c]);
+  st.histogram.assign(st.max_members + 1, 0);
+  for (int c = 1; c <= nclumps; c++) {
+    if (size[c] == 0) continue;
+    st.histogram[size[c]]++;
+    const double d = 2.0 * std::sqrt(r2[c]);
+    dc += d;
+    if (size[c] >= 2) {
+      st.ngrains++;
+      st.in_grains += size[c];
+      dg += d;
+    }
+  }
+  st.share = n > 0 ? double(st.in_grains) / n : 0.0;
+  st.grain_diameter = st.ngrains > 0 ? dg / st.ngrains : 0.0;
+  st.clump_diameter = nclumps > 0 ? dc / nclumps : 0.0;
+  return st;
 }
 
 // mass properties of a rigid body of coplanar disks (z = 0), members given with unwrapped

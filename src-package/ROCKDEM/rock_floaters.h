@@ -1,0 +1,27 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   ROCKDEM package for LAMMPS: floater elimination by geometric growth.
+------------------------------------------------------------------------- */
+
+#ifdef COMMAND_CLASS
+// clang-format off
+CommandStyle(rock/floaters,RockFloaters);
+// clang-format on
+#else
+
+#ifndef LMP_ROCK_FLOATERS_H
+#define LMP_ROCK_FLOATERS_H
+
+#include "command.h"
+
+namespace LAMMPS_NS {
+
+class RockFloaters : public Command {
+ public:
+  RockFloaters(class LAMMPS *);
+  void command(int, char **) override;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
