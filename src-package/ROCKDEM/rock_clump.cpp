@@ -33,9 +33,9 @@
 #include "input.h"
 #include "memory.h"
 #include "neighbor.h"
-#include "variable.h"
 #include "rock_gather.h"
 #include "rock_variables.h"
+#include "variable.h"
 
 #include "physics/clump.h"
 
@@ -196,10 +196,11 @@ void RockClump::command(int narg, char **arg)
       if (sp.max_passes < 1)
         error->all(FLERR, "Rock/clump: passes must be >= 1, got {}", sp.max_passes);
     } else {
-      error->all(FLERR,
-                 "Rock/clump: unknown keyword '{}' (valid: radius sd seed fraction gap select order "
-                 "retake max mode infile group setup passes)",
-                 key);
+      error->all(
+          FLERR,
+          "Rock/clump: unknown keyword '{}' (valid: radius sd seed fraction gap select order "
+          "retake max mode infile group setup passes)",
+          key);
     }
     iarg += 2;
   }
@@ -503,14 +504,18 @@ void RockClump::command(int narg, char **arg)
   // results as internal variables, and the summary
 
   const std::vector<std::pair<const char *, double>> vars = {
-      {"rock_clump_n", summary[S_NCLUMPS]},         {"rock_clump_rigid", summary[S_NRIGID]},
-      {"rock_clump_single", summary[S_NSINGLE]},    {"rock_clump_free", summary[S_NFREE]},
-      {"rock_clump_fraction", summary[S_FRACTION]}, {"rock_clump_diameter", summary[S_DIAMETER]},
-      {"rock_clump_extent", summary[S_EXTENT]},     {"rock_clump_share", summary[S_SHARE]},
-      {"rock_clump_grains", summary[S_NGRAINS]},    {"rock_clump_grain_diameter", summary[S_GRAINDIAM]},
+      {"rock_clump_n", summary[S_NCLUMPS]},
+      {"rock_clump_rigid", summary[S_NRIGID]},
+      {"rock_clump_single", summary[S_NSINGLE]},
+      {"rock_clump_free", summary[S_NFREE]},
+      {"rock_clump_fraction", summary[S_FRACTION]},
+      {"rock_clump_diameter", summary[S_DIAMETER]},
+      {"rock_clump_extent", summary[S_EXTENT]},
+      {"rock_clump_share", summary[S_SHARE]},
+      {"rock_clump_grains", summary[S_NGRAINS]},
+      {"rock_clump_grain_diameter", summary[S_GRAINDIAM]},
       {"rock_clump_max", summary[S_MAXMEMBERS]}};
-  for (const auto &kv : vars)
-    ROCKDEM_LMP::set_internal(lmp, kv.first, kv.second);
+  for (const auto &kv : vars) ROCKDEM_LMP::set_internal(lmp, kv.first, kv.second);
   // the histogram as "size:count" items, e.g. "1:640,2:150,3:60,4:12" (64+: 64 or more)
   std::string hist;
   for (int s = 1; s <= HMAX; s++)
@@ -548,11 +553,11 @@ void RockClump::command(int narg, char **arg)
         "diameter {:.6g}\n  {} sizes (disks:count) {}\n",
         (bigint) summary[S_NGRAINS], summary[S_SHARE], summary[S_GRAINDIAM], what, hist);
     if (!existing)
-      msg += fmt::format("  order {}, retake {}{}{}\n",
-                         sp.order == ROCKDEM::StampParams::RANDOM ? "random" : "tag",
-                         sp.retake ? "yes" : "no",
-                         sp.max_members > 0 ? fmt::format(", at most {} disks a clump", sp.max_members) : "",
-                         sp.retake ? fmt::format(", {} disks retaken", (bigint) summary[S_RETAKEN]) : "");
+      msg += fmt::format(
+          "  order {}, retake {}{}{}\n",
+          sp.order == ROCKDEM::StampParams::RANDOM ? "random" : "tag", sp.retake ? "yes" : "no",
+          sp.max_members > 0 ? fmt::format(", at most {} disks a clump", sp.max_members) : "",
+          sp.retake ? fmt::format(", {} disks retaken", (bigint) summary[S_RETAKEN]) : "");
     if (!infile.empty()) msg += fmt::format("  wrote fix rigid/small infile {}\n", infile);
     if (!didsetup.empty()) msg += "  set " + didsetup + "\n";
     utils::logmesg(lmp, msg);

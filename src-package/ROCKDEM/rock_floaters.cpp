@@ -17,9 +17,9 @@
 #include "error.h"
 #include "group.h"
 #include "input.h"
-#include "variable.h"
 #include "rock_gather.h"
 #include "rock_variables.h"
+#include "variable.h"
 
 #include "physics/floaters.h"
 
@@ -49,7 +49,8 @@ void RockFloaters::command(int narg, char **arg)
   if (domain->dimension != 2)
     error->all(FLERR, "Rock/floaters requires a 2d simulation (dimension 2)");
   if (!atom->radius_flag || !atom->rmass_flag)
-    error->all(FLERR, "Rock/floaters requires atom attributes radius and rmass (atom_style sphere)");
+    error->all(FLERR,
+               "Rock/floaters requires atom attributes radius and rmass (atom_style sphere)");
   const int igroup = group->find(arg[0]);
   if (igroup < 0) error->all(FLERR, "Rock/floaters: group {} does not exist", arg[0]);
   const int groupbit = group->bitmask[igroup];
@@ -68,7 +69,8 @@ void RockFloaters::command(int narg, char **arg)
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/floaters overlap", error);
       fp.overlap = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(fp.overlap >= 0.0 && fp.overlap <= 0.1))
-        error->all(FLERR, "Rock/floaters: overlap must be in [0, 0.1] (a fraction of the radius), got {}",
+        error->all(FLERR,
+                   "Rock/floaters: overlap must be in [0, 0.1] (a fraction of the radius), got {}",
                    fp.overlap);
       iarg += 2;
     } else if (key == "max") {
@@ -85,12 +87,15 @@ void RockFloaters::command(int narg, char **arg)
       fp.xhi = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       fp.ylo = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
       fp.yhi = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
-      if (!(fp.xhi > fp.xlo && fp.yhi > fp.ylo) || !std::isfinite(fp.xlo + fp.xhi + fp.ylo + fp.yhi))
-        error->all(FLERR, "Rock/floaters: box needs finite xlo < xhi and ylo < yhi, got {} {} {} {}",
+      if (!(fp.xhi > fp.xlo && fp.yhi > fp.ylo) ||
+          !std::isfinite(fp.xlo + fp.xhi + fp.ylo + fp.yhi))
+        error->all(FLERR,
+                   "Rock/floaters: box needs finite xlo < xhi and ylo < yhi, got {} {} {} {}",
                    fp.xlo, fp.xhi, fp.ylo, fp.yhi);
       iarg += 5;
     } else {
-      error->all(FLERR, "Rock/floaters: unknown keyword '{}' (valid: contacts overlap max box)", key);
+      error->all(FLERR, "Rock/floaters: unknown keyword '{}' (valid: contacts overlap max box)",
+                 key);
     }
   }
 
@@ -117,8 +122,9 @@ void RockFloaters::command(int narg, char **arg)
   if (me == 0) {
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(),
-              [&](int a, int b) { return all[(size_t) a * NG + G_TAG] < all[(size_t) b * NG + G_TAG]; });
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return all[(size_t) a * NG + G_TAG] < all[(size_t) b * NG + G_TAG];
+    });
     std::vector<double> px(n), py(n), pr(n);
     std::vector<char> grow(n);
     for (int k = 0; k < n; k++) {
@@ -155,7 +161,8 @@ void RockFloaters::command(int narg, char **arg)
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const int k = ROCKDEM_LMP::find_tag(result, n, 4, 0, (double) atom->tag[i]);
-    if (k < 0) error->one(FLERR, "Rock/floaters: internal error, atom {} not gathered", atom->tag[i]);
+    if (k < 0)
+      error->one(FLERR, "Rock/floaters: internal error, atom {} not gathered", atom->tag[i]);
     const double rn = result[4 * (size_t) k + 3];
     if (rn != atom->radius[i]) {
       const double f = rn / atom->radius[i];
@@ -174,15 +181,15 @@ void RockFloaters::command(int narg, char **arg)
       {"rock_floaters_left", summary[S_LEFT]},
       {"rock_floaters_after", summary[S_AFTER]},
       {"rock_floaters_max_growth", summary[S_MAXG]}};
-  for (const auto &kv : vars)
-    ROCKDEM_LMP::set_internal(lmp, kv.first, kv.second);
+  for (const auto &kv : vars) ROCKDEM_LMP::set_internal(lmp, kv.first, kv.second);
   if (me == 0)
     utils::logmesg(lmp,
                    "rock/floaters: {} disks, {} floaters (fewer than {} contacts{}) in group {}: "
                    "{} made the largest circle of their cage, overlapping its neighbours by "
                    "{:.3g} R (largest growth {:.4g} R), {} left (open cage, or beyond the cap of "
                    "{:.3g} R); {} floaters after\n",
-                   n, (bigint) summary[S_FOUND], fp.contacts, fp.have_box ? ", box sides counted" : "",
-                   arg[0], (bigint) summary[S_GROWN], fp.overlap, summary[S_MAXG],
-                   (bigint) summary[S_LEFT], fp.max_growth, (bigint) summary[S_AFTER]);
+                   n, (bigint) summary[S_FOUND], fp.contacts,
+                   fp.have_box ? ", box sides counted" : "", arg[0], (bigint) summary[S_GROWN],
+                   fp.overlap, summary[S_MAXG], (bigint) summary[S_LEFT], fp.max_growth,
+                   (bigint) summary[S_AFTER]);
 }

@@ -482,9 +482,28 @@ def markdown(summary, figures=None, title=None, command=None, wall_s=None):
                      f"{_fmt(s['width_mm'], '.2f')} x {_fmt(s['height_mm'], '.2f')}",
                      _fmt(s["platen_speed_m_s"], "g"))])
     extra = {k: v for k, v in (s.get("meta") or {}).items()
-             if k not in ("disks", "width_mm", "height_mm", "platen_speed_m_s", "set")}
+             if k not in ("disks", "width_mm", "height_mm", "platen_speed_m_s", "set", "genesis")}
     if extra:
         L += ["", "Other settings: " + ", ".join(f"`{k} = {v}`" for k, v in extra.items())]
+    gens = [g for g in (s.get("meta") or {}).get("genesis") or [] if isinstance(g, dict)]
+    if gens:
+        L += ["", "Specimens (genesis): floaters are disks with fewer than 3 contacts, the "
+              "vessel's walls counted; grains are clumps of two or more disks.", ""]
+        L += _md_table(
+            ["seed", "disks", "porosity", "isotropic stress (MPa)", "floaters (%)",
+             "disks in grains (%)", "grain diameter (mm)", "clump sizes (disks:count)"],
+            [(_fmt(g.get("seed"), ".0f"), _fmt(g.get("disks"), ".0f"),
+              _fmt(g.get("porosity"), ".4f"),
+              _fmt(g["isotropic_stress_Pa"] * 1e-6 if g.get("isotropic_stress_Pa") is not None
+                   else None, ".4f"),
+              _fmt(100 * g["floaters_frac"] if g.get("floaters_frac") is not None else None,
+                   ".2f"),
+              _fmt(100 * g["clumped_share"] if g.get("clumped_share") is not None else None,
+                   ".1f"),
+              _fmt(1e3 * g["grain_diameter_m"] if g.get("grain_diameter_m") is not None
+                   else None, ".3f"),
+              str(g.get("clump_histogram", "n/a")).replace(",", ", "))
+             for g in gens])
     L += ["", "## Results (ensemble mean ± sd over seeds) and targets", ""]
     L += _md_table(["quantity", "model", "laboratory", "reference model", "acceptance"],
                    comparison_rows(s))

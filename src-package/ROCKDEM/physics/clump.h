@@ -214,8 +214,8 @@ struct StampParams {
   int max_passes = 1000;    // safety bound on walks of the contact list
   bool overlap = false;     // members: disks overlapping the stamp (false: centre inside it)
   enum Order { RANDOM, TAG } order = RANDOM;    // visiting order of the contacts
-  bool retake = false;      // a stamp takes clumped particles too (they leave their clump)
-  int max_members = 0;      // at most this many particles per stamp, nearest first (0: any)
+  bool retake = false;    // a stamp takes clumped particles too (they leave their clump)
+  int max_members = 0;    // at most this many particles per stamp, nearest first (0: any)
 };
 
 struct StampResult {
@@ -294,11 +294,11 @@ inline StampResult stamp_clumps(int n, const double *x, const double *y, const d
     return res;
   }
   if (contacts_in.empty()) return res;
-  const std::vector<ClumpContact> shuffled =
-      (p.order == StampParams::RANDOM) ? random_order(contacts_in, tag, p.seed)
-                                       : std::vector<ClumpContact>();
-  const std::vector<ClumpContact> &contacts =
-      (p.order == StampParams::RANDOM) ? shuffled : contacts_in;
+  const std::vector<ClumpContact> shuffled = (p.order == StampParams::RANDOM)
+      ? random_order(contacts_in, tag, p.seed)
+      : std::vector<ClumpContact>();
+  const std::vector<ClumpContact> &contacts = (p.order == StampParams::RANDOM) ? shuffled
+                                                                               : contacts_in;
   std::vector<int> size(1, 0);    // members of each clump (index 0 unused)
   double rdisk_max = 0.0;
   for (int k = 0; k < n; k++) rdisk_max = std::max(rdisk_max, r[k]);

@@ -31,17 +31,17 @@
 namespace ROCKDEM {
 
 struct FloaterParams {
-  int contacts = 3;            // a disk with fewer contacts is a floater
-  double overlap = 1e-4;       // a grown floater overlaps its N-th neighbour by overlap x R
-  double max_growth = 0.2;     // no disk grows by more than max_growth x R
-  bool have_box = false;       // vessel sides count as contacts (x = xlo, xhi; y = ylo, yhi)
+  int contacts = 3;           // a disk with fewer contacts is a floater
+  double overlap = 1e-4;      // a grown floater overlaps its N-th neighbour by overlap x R
+  double max_growth = 0.2;    // no disk grows by more than max_growth x R
+  bool have_box = false;      // vessel sides count as contacts (x = xlo, xhi; y = ylo, yhi)
   double xlo = 0.0, xhi = 0.0, ylo = 0.0, yhi = 0.0;
 };
 
 struct FloaterResult {
-  int floaters = 0;    // floaters found before growing
-  int grown = 0;       // floaters grown to N contacts
-  int left = 0;        // floaters whose N-th gap exceeds the cap (not grown)
+  int floaters = 0;               // floaters found before growing
+  int grown = 0;                  // floaters grown to N contacts
+  int left = 0;                   // floaters whose N-th gap exceeds the cap (not grown)
   double max_rel_growth = 0.0;    // largest growth (R_new / R - 1) applied
 };
 
@@ -80,8 +80,7 @@ inline double empty_radius(int i, double cx, double cy, const double *x, const d
     box.min_image(dx, dy);
     d = std::min(d, std::sqrt(dx * dx + dy * dy) - r[k]);
   });
-  if (p.have_box)
-    d = std::min({d, cx - p.xlo, p.xhi - cx, cy - p.ylo, p.yhi - cy});
+  if (p.have_box) d = std::min({d, cx - p.xlo, p.xhi - cx, cy - p.ylo, p.yhi - cy});
   return d;
 }
 
