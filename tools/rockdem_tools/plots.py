@@ -355,11 +355,12 @@ def plot_brazilian(tests, path, diameter_unit=1e3, title=None):
 
 
 def plot_envelope(points, path, mc=None, hb=None, sigma_t=None, lab=None, reference=None,
-                  title=None):
+                  title=None, hb_mc=None):
     """sigma1 against sigma3 (MPa): model peaks (`points`: list of (sigma3, sigma1)), the
     Brazilian point (-sigma_t, 0), the fitted Mohr-Coulomb line (dict with a, b, c, phi_deg)
     and Hoek-Brown curve (dict with sigma_ci, m_b); `lab` / `reference`: dicts with optional
-    sigma_c_MPa, sigma_t_MPa, c_MPa, phi_deg, m_b drawn as grey lines/markers."""
+    sigma_c_MPa, sigma_t_MPa, c_MPa, phi_deg, m_b drawn as grey lines/markers; `hb_mc`: the
+    Mohr-Coulomb line equivalent to the HB fit (dict with c, phi_deg, sigma3_max)."""
     from . import envelope as env
     pts = np.asarray(points, dtype=float).reshape(-1, 2)
     fig, ax = plt.subplots(figsize=(7.5, 6), dpi=120)
@@ -375,7 +376,13 @@ def plot_envelope(points, path, mc=None, hb=None, sigma_t=None, lab=None, refere
         ax.plot([-sigma_t], [0.0], "s", color="k", ms=5, label="model Brazilian")
     if mc:
         ax.plot(x, mc["a"] + mc["b"] * x, color="#d62728", lw=1.4,
-                label=f"MC fit: c = {mc['c']:.2f} MPa, $\\varphi$ = {mc['phi_deg']:.1f}$^\\circ$")
+                label=f"MC least squares: c = {mc['c']:.2f} MPa, "
+                      f"$\\varphi$ = {mc['phi_deg']:.1f}$^\\circ$")
+    if hb_mc and hb_mc.get("c") is not None:
+        a, b = env.mc_line(hb_mc["c"], hb_mc["phi_deg"])
+        ax.plot(x, a + b * x, color="#2ca02c", lw=1.4, ls="-.",
+                label=f"MC equivalent of HB over $\\sigma_t$..{hb_mc['sigma3_max']:g} MPa: "
+                      f"c = {hb_mc['c']:.2f} MPa, $\\varphi$ = {hb_mc['phi_deg']:.1f}$^\\circ$")
     if hb:
         xh = x[x >= -hb["sigma_ci"] / hb["m_b"]] if hb["m_b"] > 0 else x
         ax.plot(xh, env.hoek_brown(xh, hb["sigma_ci"], hb["m_b"]), color="#1f5fd6", lw=1.4,

@@ -667,9 +667,11 @@ def write_report(outdir, tests, meta=None, set_name=None, include_tension=False,
         plots.plot_envelope(s["peaks"], outdir / "envelope.png",
                             mc=(ep or {}).get("mohr_coulomb"), hb=(ep or {}).get("hoek_brown"),
                             sigma_t=s["sigma_t_MPa"]["mean"], lab=tg.get("lab"),
-                            reference=tg.get("reference"))
-        figs.append(("envelope.png", "Peak-strength envelope: model peaks, fitted "
-                     "Mohr-Coulomb and Hoek-Brown, laboratory and reference model"))
+                            reference=tg.get("reference"),
+                            hb_mc=(ep or {}).get("hoek_brown_equivalent_mc"))
+        figs.append(("envelope.png", "Peak-strength envelope: model peaks, least-squares "
+                     "Mohr-Coulomb, Hoek-Brown and its Mohr-Coulomb equivalent, laboratory and "
+                     "reference model"))
     if any(t["kind"] == "brazilian" for t in tests):
         plots.plot_brazilian(tests, outdir / "brazilian.png")
         figs.append(("brazilian.png", "Brazilian tests: force and cracks against displacement"))
