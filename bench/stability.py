@@ -206,7 +206,8 @@ bond_style rock/pbond seed 8
 bond_coeff 1 {EC} 2.5 1.0 6.8e6 1.7e6 6.8e6 1.7e6
 neighbor {0.1 * A} bin
 # large clumps (stamp radius 2.5 disks, some up to 4) and a part left as one-disk clumps
-rock/clump all radius {1.25 * A} sd {0.75 * A} seed 4 fraction 0.6 infile clumps.rigid group clumped
+# (the tag order leaves one-disk clumps where a disk's later contacts find one free disk)
+rock/clump all radius {1.25 * A} sd {0.75 * A} seed 4 fraction 0.6 order tag infile clumps.rigid group clumped
 rock/bonds all all 1 gap {1e-3 * A}
 group free subtract all clumped
 compute yl all reduce min y

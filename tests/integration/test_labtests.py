@@ -25,7 +25,12 @@ def test_genesis_targets(specimen):
     assert (out / "specimen.data").exists() and (out / "specimen.restart").exists()
     assert abs(g["isotropic_stress_Pa"] / g["target_stress_Pa"] - 1) < 0.05
     assert g["disks"] > 200 and g["bonds"] > g["disks"]
-    assert g["floaters"] >= 0      # counted and reported
+    # at most 1 % floaters (walls counted), placed in their cages, and counted in the report
+    assert g["floaters"] <= math.floor(0.01 * g["disks"])
+    assert g["floaters_frac"] == pytest.approx(g["floaters"] / g["disks"], rel=1e-9)
+    # the share of the disks in grains of two or more, as the specimen report counts it
+    assert 0.4 < g["clumped_share"] < 0.8
+    assert g["clumped_share"] == pytest.approx(g["report"]["clumped_share"], abs=1e-12)
     # porosity in measurement circles clear of the walls (PFC's measure) and in the vessel,
     # whose looser layer against the walls counts too (the target is checked below, on a
     # specimen with an interior: this one is 32 Rmin wide)
@@ -56,6 +61,7 @@ def test_genesis_porosity_target(demo_specimens):
         assert abs(g["porosity"] - g["target_porosity"]) <= 0.005
         assert g["vessel_porosity"] > g["porosity"] + 0.005
         assert abs(g["isotropic_stress_Pa"] / g["target_stress_Pa"] - 1) < 0.05
+        assert g["floaters"] <= math.floor(0.01 * g["disks"])
 
 
 def test_genesis_two_ranks_same_statistics(demo_specimens):
@@ -191,7 +197,8 @@ def test_brazilian_fmax_is_frozen_at_the_split(tests_done):
     assert s["displacement"][-1] > 2 * s["displacement"][dv["peak_index"]] * 0.9
     assert dv["split_rule"] and dv["split_index"] is not None
     assert dv["step_at_split"] <= split
-    assert r["sigma_t_MPa"] <= dv["sigma_t_MPa"] <= 1.1 * r["sigma_t_MPa"]
+    # (the deck checks every 1000 steps, the tools every 100: never lower, to round-off)
+    assert r["sigma_t_MPa"] * (1 - 1e-9) <= dv["sigma_t_MPa"] <= 1.1 * r["sigma_t_MPa"]
 
 
 def test_compression_on_two_ranks(specimen, tmp_path):
@@ -238,8 +245,18 @@ def test_genesis_clump_select_overlap(specimen, tmp_path):
     n, multi_c, max_c, free_c = clumped((out / "genesis.log").read_text())
     n_o, multi_o, max_o, free_o = clumped((tmp_path / "genesis.log").read_text())
     assert n_o == n, "same packing before the stamps"
-    assert multi_o > 1.5 * multi_c and max_o > max_c
+    assert multi_o > multi_c and max_o > max_c
     assert (n - free_o) / n >= 0.99
+    # visited in tag order, where a centre stamp takes one disk at most after the first,
+    # overlap stamps put more than 1.5 x as many disks into grains
+    tag = {"clump_order": "tag"}
+    runner.genesis("sulfaset-clumped", W, H, 3, tmp_path / "tc", stamping=tag, quiet=True)
+    runner.genesis("sulfaset-clumped", W, H, 3, tmp_path / "to", clump_select="overlap",
+                   stamping=tag, quiet=True)
+    _, multi_tc, max_tc, _ = clumped((tmp_path / "tc" / "genesis.log").read_text())
+    _, multi_to, max_to, _ = clumped((tmp_path / "to" / "genesis.log").read_text())
+    assert multi_to > 1.5 * multi_tc and max_to > max_tc
+    assert multi_c > 1.3 * multi_tc, "the random order puts more disks into grains"
     assert r["disks"] == g["disks"]
     with pytest.raises(runner.RunError, match="must be 'centre' or 'overlap'"):
         runner.run_specimen_tests("sulfaset-clumped", 1, W, H, tmp_path, clump_select="edge")
