@@ -79,8 +79,8 @@ def demo(out=None, pset="sulfaset-clumped", width=0.015, height=0.03, seed=1, jo
                                                "set": pset, "width_mm": width * 1e3,
                                                "height_mm": height * 1e3}, indent=2) + "\n")
     print(report.format_table(summary))
-    print("why the model differs from the reference's values (one seed here; the 5-seed "
-          "ensembles, the clump-stamping convention that brackets them, loading rate): "
-          "doc/results/README.md")
+    print("one specimen of 15 x 30 mm at 0.025 m/s here; the 10-seed contract ensemble "
+          "(30 x 60 mm, the reference's 0.2 m/s) meets sigma_c, E, c and phi and misses "
+          "sigma_t (the disk breaks next to its platens): doc/results/README.md")
     print(f"report: {out / 'report.md'}  ({seconds:.0f} s)")
     return summary
