@@ -781,6 +781,22 @@ def test_summarize_headline_c_phi_from_hoek_brown():
     assert s["acceptance"]["c_MPa"]["pass"] is True
 
 
+def test_summarize_specimen_keys_from_genesis_records():
+    # clumped_share per seed and the largest floater share of the ensemble (floaters_frac, or
+    # floaters / disks for records that lack it)
+    tests = synthetic_campaign(seeds=(1, 2))
+    gens = [{"seed": 1, "disks": 1000, "floaters": 9, "floaters_frac": 0.009,
+             "clumped_share": 0.60},
+            {"seed": 2, "disks": 1000, "floaters": 7, "clumped_share": 0.62}]
+    s = rp.summarize(tests, meta={"genesis": gens}, set_name="sulfaset-clumped")
+    assert s["clumped_share"]["mean"] == pytest.approx(0.61) and s["clumped_share"]["n"] == 2
+    assert s["floaters_max_frac"] == pytest.approx(0.009)
+    gens[1]["floaters"] = 12
+    assert rp.summarize(tests, meta={"genesis": gens})["floaters_max_frac"] == pytest.approx(0.012)
+    assert rp.summarize(tests)["floaters_max_frac"] is None
+    assert "Specimens (genesis)" in rp.markdown(rp._clean(s))
+
+
 def test_summarize_hb_ensemble_and_ldb_checks():
     tests = synthetic_campaign(hb=(200.0, 25.0), with_brazilian=True,
                                levels=(0.0, 5.0, 10.0, 20.0))
