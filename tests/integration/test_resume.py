@@ -51,6 +51,20 @@ def run_call(src):
     return eval(src, {"runner": runner})
 
 
+def timed_call(src):
+    """The call's result and its wall time: the kill's delay is a share of it, so that the kill
+    lands mid-run on a fast machine as on a slow one (a fixed delay outlasted a 1 s run)."""
+    t0 = time.time()
+    res = run_call(src)
+    return res, time.time() - t0
+
+
+def span_delay(span):
+    """Kill delays after the first checkpoint: 2-25 % of an uninterrupted run's wall time
+    (that run starts up, which takes longer than the first checkpoint)."""
+    return (0.02 * span, 0.25 * span)
+
+
 def prepare(spec, out):
     out.mkdir(parents=True, exist_ok=True)
     (out / "clumps.rigid").write_bytes((spec / "clumps.rigid").read_bytes())
@@ -156,10 +170,10 @@ def test_kill_and_resume_matches_uninterrupted(tmp_path, specimen, kind, ranks, 
     refdir, out = tmp_path / "ref", tmp_path / "killed"
     prepare(specimen, refdir)
     prepare(specimen, out)
-    ref = run_call(call(kind, spec, refdir, ranks, speed, checkpoint))
+    ref, span = timed_call(call(kind, spec, refdir, ranks, speed, checkpoint))
     assert ref["steps"] > 0
     src = call(kind, spec, out, ranks, speed, checkpoint)
-    ckpt = kill_after_checkpoint(src, out, seed=ranks * 7 + len(kind))
+    ckpt = kill_after_checkpoint(src, out, seed=ranks * 7 + len(kind), delay=span_delay(span))
     res = run_call(src)
     assert (out / "log.lammps.1").exists(), "the runner keeps the killed run's log"
     log = (out / "log.lammps").read_text()
@@ -176,9 +190,9 @@ def test_biaxial_resume_matches(tmp_path, specimen):
     refdir, out = tmp_path / "ref", tmp_path / "killed"
     prepare(specimen, refdir)
     prepare(specimen, out)
-    ref = run_call(call("compression", spec, refdir, 1, 0.1, 3000, sigma3=1e6))
+    ref, span = timed_call(call("compression", spec, refdir, 1, 0.1, 3000, sigma3=1e6))
     src = call("compression", spec, out, 1, 0.1, 3000, sigma3=1e6)
-    ckpt = kill_after_checkpoint(src, out, seed=5)
+    ckpt = kill_after_checkpoint(src, out, seed=5, delay=span_delay(span))
     res = run_call(src)
     assert "isotropic_steps" in res
     compare(res, ref, out, refdir, ckpt)
@@ -190,7 +204,7 @@ def test_resume_refuses_another_command(tmp_path, specimen):
     out = tmp_path / "killed"
     prepare(specimen, out)
     src = call("compression", spec, out, 1, 0.05, 3000)
-    kill_after_checkpoint(src, out, seed=1)
+    kill_after_checkpoint(src, out, seed=1, delay=(0.02, 0.2))   # the run takes about 2 s
     with pytest.raises(runner.RunError, match=r"saved with speed = 0.05, this run has speed = 0.1"):
         runner.compression(PSET, spec, 0.0, 0.1, out, checkpoint=3000, quiet=True)
 

@@ -4,6 +4,7 @@ first checkpoint, started again with the same command, and must end exactly as a
 uninterrupted run of that command on as many ranks (every output file byte for byte, the same
 RESULT lines). The direct shear checkpoints during the shear, the beam during its loading."""
 import shutil
+import time
 
 import numpy as np
 import pytest
@@ -11,7 +12,7 @@ import pytest
 from rockdem_tools import directshear as ds
 from rockdem_tools import io as rio
 from rockdem_tools import runner
-from test_resume import kill_after_checkpoint, rows
+from test_resume import kill_after_checkpoint, rows, span_delay
 
 SET = "sulfaset-clumped"
 DS_W = 0.0127
@@ -59,8 +60,10 @@ def kill_and_resume(tmp_path, specdir, call, seed):
     prepare(specdir, refdir)
     prepare(specdir, out)
     env = {"runner": runner}
+    t0 = time.time()
     ref = eval(call(refdir), env)
-    ckpt = kill_after_checkpoint(call(out), out, seed=seed)
+    span = time.time() - t0
+    ckpt = kill_after_checkpoint(call(out), out, seed=seed, delay=span_delay(span))
     res = eval(call(out), env)
     assert f"resuming from the checkpoint of step {ckpt}" in (out / "log.lammps").read_text()
     return res, ref, out, refdir, ckpt
