@@ -137,9 +137,12 @@ def energy_balance(tmp, nx=16, ny=28, steps=1_000_000):
     }
 
 
-def vibration_deck(nx, ny, factor, steps, ebar_over_ec=1.0, knks=2.5, seed=11, every=0):
+def vibration_deck(nx, ny, factor, steps, ebar_over_ec=1.0, knks=2.5, seed=11, every=0,
+                   action="warn"):
     """Undamped bonded lattice (unbreakable), random velocities, dt = factor x critical. The
-    disks are 1 % smaller than the spacing, so that no contact (friction) takes energy out."""
+    disks are 1 % smaller than the spacing, so that no contact (friction) takes energy out.
+    action warn: the run goes on past the critical step (the bench measures where it diverges;
+    the default, error, stops it at the setup)."""
     body, _ = lattice(nx, ny, diameter=0.99 * A)
     return header(boundary="s s p") + body + f"""
 pair_style rock/contact
@@ -148,7 +151,7 @@ bond_style rock/pbond seed 3
 bond_coeff 1 {ebar_over_ec * EC} {knks} 1.0 1e20 0 1e20 0
 neighbor {0.1 * A} bin
 rock/bonds all all 1 gap {0.02 * A}
-fix ts all rock/timestep every {every}
+fix ts all rock/timestep every {every} action {action}
 fix nve all nve/sphere disc
 fix 2d all enforce2d
 compute ke all ke
@@ -191,7 +194,8 @@ def vibration(tmp, name, nx, ny, factor, steps, **kw):
     except Exception:
         finite, growth, drift = False, float("inf"), float("inf")
     return {"factor": factor, "warned_critical": warned_crit,
-            "warned_safe": "exceeds the safe step" in out,
+            "warned_safe": "above the safe step" in out,
+            "error": res.error_message(),
             "warned_before_first_step": bool(warned_crit and 0 <= wpos < first_row),
             "max_rel_energy_change": growth, "rel_energy_drift": drift,
             "diverged": bool(not finite or growth > 1.0 or res.returncode != 0)}

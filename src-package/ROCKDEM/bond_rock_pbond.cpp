@@ -23,6 +23,7 @@
 
 #include "physics/dynamics.h"
 #include "physics/random.h"
+#include "rock_args.h"
 #include "rock_force_visitor.h"
 
 #include <cmath>
@@ -109,7 +110,9 @@ void BondRockPBond::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
 
   TypeParams p;
-  auto num = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
+  auto num = [&](int k) {
+    return ROCKDEM_LMP::numeric(FLERR, arg[k], lmp, "Bond style rock/pbond");
+  };
   p.law.emod = num(1);
   p.law.kratio = num(2);
   p.law.lambda = num(3);

@@ -35,6 +35,7 @@
 #include "update.h"
 
 #include "physics/circle.h"
+#include "rock_args.h"
 #include "rock_force_source.h"
 #include "rock_force_visitor.h"
 
@@ -116,9 +117,9 @@ ComputeRockCircle::ComputeRockCircle(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Compute rock/circle: circle {} needs 3 numbers (x y r), got {}",
                  circles.size() + 1, narg - iarg);
     Circle c;
-    c.x = utils::numeric(FLERR, arg[iarg], false, lmp);
-    c.y = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    c.r = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+    c.x = ROCKDEM_LMP::numeric(FLERR, arg[iarg], lmp, "Compute rock/circle");
+    c.y = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Compute rock/circle");
+    c.r = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 2], lmp, "Compute rock/circle");
     if (!(c.r > 0.0))
       error->all(FLERR, "Compute rock/circle: radius of circle {} must be > 0, got {}",
                  circles.size() + 1, arg[iarg + 2]);
@@ -143,7 +144,7 @@ ComputeRockCircle::ComputeRockCircle(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "thickness") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute rock/circle thickness", error);
-      thickness = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      thickness = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Compute rock/circle");
       if (!(thickness > 0.0))
         error->all(FLERR, "Compute rock/circle: thickness must be > 0, got {}", arg[iarg + 1]);
       iarg += 2;
@@ -182,6 +183,18 @@ ComputeRockCircle::~ComputeRockCircle()
 
 void ComputeRockCircle::init()
 {
+  // a circle that misses the box measures nothing (porosity 1, zero stress): an input error
+  for (size_t n = 0; n < circles.size(); n++) {
+    const Circle &c = circles[n];
+    const double dx = std::max({domain->boxlo[0] - c.x, 0.0, c.x - domain->boxhi[0]});
+    const double dy = std::max({domain->boxlo[1] - c.y, 0.0, c.y - domain->boxhi[1]});
+    if (dx * dx + dy * dy >= c.r * c.r)
+      error->all(FLERR,
+                 "Compute rock/circle {}: circle {} (x {} y {} r {}) lies wholly outside the box "
+                 "[{}, {}] x [{}, {}]",
+                 id, n + 1, c.x, c.y, c.r, domain->boxlo[0], domain->boxhi[0], domain->boxlo[1],
+                 domain->boxhi[1]);
+  }
   pair = dynamic_cast<PairRockContact *>(force->pair_match("rock/contact", 1));
   bond = dynamic_cast<BondRockPBond *>(force->bond_match("rock/pbond"));
   if (thickness > 0.0)

@@ -6,8 +6,10 @@
 
 #include "fix_rock_crack.h"
 
+#include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -91,6 +93,14 @@ void FixRockCrack::init()
 {
   if (modify->get_fix_by_style("^rock/crack$").size() > 1)
     error->all(FLERR, "Fix rock/crack: only one instance is allowed");
+  // the cracks are the bonds bond_style rock/pbond breaks: without it the log stays empty
+  if (!force->bond_match("rock/pbond"))
+    error->all(FLERR,
+               "Fix rock/crack records the bonds that bond_style rock/pbond breaks, and "
+               "there is no rock/pbond bond style (bond style: {})",
+               force->bond_style ? force->bond_style : "none");
+  if (atom->nbonds == 0 && comm->me == 0)
+    error->warning(FLERR, "Fix rock/crack: there are no bonds: no crack can form in this run");
 }
 
 /* ---------------------------------------------------------------------- */

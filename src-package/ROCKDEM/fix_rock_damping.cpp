@@ -18,6 +18,7 @@
 #include "update.h"
 
 #include "physics/dynamics.h"
+#include "rock_args.h"
 
 #include <cstring>
 #include <string>
@@ -43,7 +44,7 @@ FixRockDamping::FixRockDamping(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   create_attribute = 1;
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix rock/damping (alpha)", error);
-  alpha = utils::numeric(FLERR, arg[3], false, lmp);
+  alpha = ROCKDEM_LMP::numeric(FLERR, arg[3], lmp, "Fix rock/damping");
   if (alpha < 0.0 || alpha >= 1.0)
     error->all(FLERR, "Fix rock/damping: alpha must be in [0, 1), got {}", alpha);
   alpha_rot = alpha;
@@ -51,7 +52,7 @@ FixRockDamping::FixRockDamping(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     if (strcmp(arg[iarg], "rotation") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/damping rotation", error);
-      alpha_rot = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      alpha_rot = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/damping");
       if (alpha_rot < 0.0 || alpha_rot >= 1.0)
         error->all(FLERR, "Fix rock/damping: rotation alpha must be in [0, 1), got {}", alpha_rot);
       iarg += 2;

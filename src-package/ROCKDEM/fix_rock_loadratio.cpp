@@ -20,6 +20,7 @@
 #include "group.h"
 #include "input.h"
 #include "modify.h"
+#include "rock_args.h"
 #include "update.h"
 #include "variable.h"
 
@@ -51,7 +52,7 @@ FixRockLoadRatio::FixRockLoadRatio(LAMMPS *lmp, int narg, char **arg) :
   auto num = [&](const char *what) {
     if (iarg + 2 > narg)
       utils::missing_cmd_args(FLERR, fmt::format("fix rock/loadratio {}", what), error);
-    return utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    return ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/loadratio");
   };
   while (iarg < narg) {
     const char *kw = arg[iarg];
@@ -92,8 +93,8 @@ FixRockLoadRatio::FixRockLoadRatio(LAMMPS *lmp, int narg, char **arg) :
       measure_var = arg[iarg + 1] + 2;
     } else if (strcmp(kw, "direction") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix rock/loadratio direction", error);
-      dir[0] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      dir[1] = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      dir[0] = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/loadratio");
+      dir[1] = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 2], lmp, "Fix rock/loadratio");
       const double len = sqrt(dir[0] * dir[0] + dir[1] * dir[1]);
       if (len == 0.0) error->all(FLERR, "Fix rock/loadratio: direction must not be zero");
       dir[0] /= len;

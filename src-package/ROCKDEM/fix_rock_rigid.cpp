@@ -20,6 +20,7 @@ platen among damped clumps: LAMMPS allows only one rigid fix with a granular pai
 #include "group.h"
 
 #include "physics/dynamics.h"
+#include "rock_args.h"
 
 #include <cstring>
 #include <string>
@@ -34,7 +35,7 @@ std::string group2_tmp;
 
 double damping_value(const char *word, const char *what, Error *error, LAMMPS *lmp)
 {
-  const double a = utils::numeric(FLERR, word, false, lmp);
+  const double a = ROCKDEM_LMP::numeric(FLERR, word, lmp, "Fix rock/rigid");
   if (a < 0.0 || a >= 1.0)
     error->all(FLERR, "Fix rock/rigid: {} must be in [0, 1), got {}", what, a);
   return a;

@@ -6,7 +6,10 @@
    For each rigid clump (the atoms of a rigid-body fix, by molecule ID) the same with the
    body's mass, its disc inertia about the centroid and its members' external contacts and
    bonds, the rotational stiffness taken about the centroid.
-   The recommended step is safety x min dt_b; a larger timestep is warned about.
+   The recommended step is safety x min dt_b. A timestep above the critical step is an error
+   (or, if asked, reduced to the recommended one, or only warned about); every `check` steps
+   the disks are checked for non-finite values and for a runaway (a disk that moves more than
+   a tenth of its radius in one step: contact detection and the explicit scheme have failed).
 ------------------------------------------------------------------------- */
 
 #include "fix_rock_timestep.h"
@@ -20,6 +23,8 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
+#include "output.h"
 #include "pair_rock_contact.h"
 #include "update.h"
 
@@ -28,18 +33,19 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 /* ----------------------------------------------------------------------
-   fix ID group rock/timestep [safety f] [every N]
+   fix ID group rock/timestep [safety f] [every N] [action error|reduce|warn] [check N]
 ------------------------------------------------------------------------- */
 
 FixRockTimestep::FixRockTimestep(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), safety(0.8), dt_crit(0.0), warned(0), warned_crit(0), nmax(0), k(nullptr), nbodies(0),
-    pair(nullptr), bond(nullptr)
+    Fix(lmp, narg, arg), safety(0.8), dt_crit(0.0), every(0), check(1), action(ERROR),
+    warned_crit(0), nmax(0), k(nullptr), nbodies(0), pair(nullptr), bond(nullptr)
 {
   scalar_flag = 1;
   vector_flag = 1;
@@ -59,16 +65,33 @@ FixRockTimestep::FixRockTimestep(LAMMPS *lmp, int narg, char **arg) :
       if (safety <= 0.0 || safety > 1.0)
         error->all(FLERR, "Fix rock/timestep: safety must be in (0, 1], got {}", safety);
     } else if (strcmp(arg[iarg], "every") == 0) {
-      nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (nevery < 0)
+      every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (every < 0)
         error->all(FLERR, "Fix rock/timestep: every must be >= 0 (0 = at setup only), got {}",
-                   nevery);
+                   every);
+    } else if (strcmp(arg[iarg], "check") == 0) {
+      check = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (check < 0)
+        error->all(FLERR, "Fix rock/timestep: check must be >= 0 (0 = no check), got {}", check);
+    } else if (strcmp(arg[iarg], "action") == 0) {
+      if (strcmp(arg[iarg + 1], "error") == 0)
+        action = ERROR;
+      else if (strcmp(arg[iarg + 1], "reduce") == 0)
+        action = REDUCE;
+      else if (strcmp(arg[iarg + 1], "warn") == 0)
+        action = WARN;
+      else
+        error->all(FLERR, "Fix rock/timestep action: expected error, reduce or warn, got '{}'",
+                   arg[iarg + 1]);
     } else {
-      error->all(FLERR, "Fix rock/timestep: unknown keyword '{}' (valid: safety, every)",
+      error->all(FLERR,
+                 "Fix rock/timestep: unknown keyword '{}' (valid: safety, every, action, check)",
                  arg[iarg]);
     }
     iarg += 2;
   }
+  // LAMMPS calls end_of_step on multiples of nevery: the gcd of the two periods
+  nevery = std::gcd(every, check);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -95,13 +118,15 @@ void FixRockTimestep::init()
   bond = dynamic_cast<BondRockPBond *>(force->bond_match("rock/pbond"));
   if (!pair && !bond)
     error->all(FLERR, "Fix rock/timestep needs pair_style rock/contact or bond_style rock/pbond");
-  warned = 0;
+  // every warning that applies is given in every run
+  warned_crit = 0;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixRockTimestep::setup(int)
 {
+  if (check > 0) check_disks();
   evaluate(true);
 }
 
@@ -109,7 +134,87 @@ void FixRockTimestep::setup(int)
 
 void FixRockTimestep::end_of_step()
 {
-  evaluate(false);
+  const bigint step = update->ntimestep;
+  if (check > 0 && step % check == 0) check_disks();
+  if (every > 0 && step % every == 0) evaluate(false);
+}
+
+/* ----------------------------------------------------------------------
+   a run gone wrong stops here: non-finite position, velocity, spin, force or torque, or a disk
+   that moves more than a tenth of its radius in one step (in a quasi-static test disks move
+   1e-5..1e-3 radii a step; a run past its critical step reaches 0.1 within tens of steps)
+------------------------------------------------------------------------- */
+
+void FixRockTimestep::check_disks()
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **omega = atom->omega_flag ? atom->omega : nullptr;
+  double **torque = atom->torque_flag ? atom->torque : nullptr;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  const double dt = update->dt;
+  // worst offence on this rank: 2 = non-finite, 1 = runaway; the lowest tag among the worst
+  int kind = 0;
+  tagint who = 0;
+  double what = 0.0;
+  const char *field = "";
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const char *bad = nullptr;
+    for (int d = 0; d < 3 && !bad; d++) {
+      if (!std::isfinite(x[i][d]))
+        bad = "position";
+      else if (!std::isfinite(v[i][d]))
+        bad = "velocity";
+      else if (!std::isfinite(f[i][d]))
+        bad = "force";
+      else if (omega && !std::isfinite(omega[i][d]))
+        bad = "angular velocity";
+      else if (torque && !std::isfinite(torque[i][d]))
+        bad = "torque";
+    }
+    if (bad) {
+      if (kind < 2 || tag[i] < who) {
+        kind = 2;
+        who = tag[i];
+        field = bad;
+      }
+      continue;
+    }
+    if (kind == 2) continue;
+    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    if (speed * dt > 0.1 * radius[i] && (kind == 0 || tag[i] < who)) {
+      kind = 1;
+      who = tag[i];
+      what = speed;
+    }
+  }
+  int allkind = 0;
+  MPI_Allreduce(&kind, &allkind, 1, MPI_INT, MPI_MAX, world);
+  if (allkind == 0) return;
+  // the rank that holds the lowest offending tag writes the message, every rank stops with it
+  tagint mine = kind == allkind ? who : MAXTAGINT, first = 0;
+  MPI_Allreduce(&mine, &first, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  int root = (kind == allkind && who == first) ? comm->me : comm->nprocs, from = 0;
+  MPI_Allreduce(&root, &from, 1, MPI_INT, MPI_MIN, world);
+  std::string msg;
+  if (comm->me == from) {
+    if (allkind == 2)
+      msg = fmt::format("atom {} has a non-finite {} at step {}: the run went wrong (coincident "
+                        "disks, an overflowing stiffness or an unstable step)",
+                        who, field, update->ntimestep);
+    else
+      msg = fmt::format("atom {} moves {:.3g} of its radius in one step at step {} (speed "
+                        "{:.6g}, timestep {:.6g}; valid: below 0.1): the run is running away",
+                        who, what * dt / radius[atom->map(who)], update->ntimestep, what, dt);
+  }
+  int n = msg.size();
+  MPI_Bcast(&n, 1, MPI_INT, from, world);
+  msg.resize(n);
+  MPI_Bcast(&msg[0], n, MPI_CHAR, from, world);
+  error->all(FLERR, "Fix rock/timestep: {}", msg);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -161,25 +266,52 @@ void FixRockTimestep::evaluate(bool report)
                    dt_crit, nbodies ? fmt::format(", {} rigid clumps as bodies", nbodies) : "",
                    safety, safety * dt_crit, dt, dt / dt_crit);
   // past the critical step itself the central-difference scheme grows every mode faster than
-  // the step: say so plainly (detected at setup, or on the step the critical step fell below
-  // the timestep with every N), before the energy has grown
-  if (dt > dt_crit && !warned_crit) {
-    warned_crit = 1;
-    warned = 1;
-    if (comm->me == 0)
-      error->warning(FLERR,
-                     "Fix rock/timestep: timestep {:.6g} exceeds the critical step {:.6g} "
-                     "({:.3f} x critical) at step {}: the run is unstable",
-                     dt, dt_crit, dt / dt_crit, update->ntimestep);
+  // the step: stop (or reduce, or warn) before the energy has grown (at setup, or on the check
+  // where the critical step fell below the timestep with every N)
+  if (dt > dt_crit) {
+    if (action == ERROR)
+      error->all(FLERR,
+                 "Fix rock/timestep: timestep {:.6g} exceeds the critical step {:.6g} ({:.3f} x "
+                 "critical) at step {}: the run would be unstable (valid: timestep <= {:.6g}; "
+                 "'action reduce' sets the recommended {:.6g})",
+                 dt, dt_crit, dt / dt_crit, update->ntimestep, dt_crit, safety * dt_crit);
+    if (action == REDUCE) {
+      reset_timestep(safety * dt_crit);
+      if (comm->me == 0)
+        error->warning(FLERR,
+                       "Fix rock/timestep: timestep {:.6g} exceeded the critical step {:.6g} at "
+                       "step {}: reduced to {:.6g} ({} x critical)",
+                       dt, dt_crit, update->ntimestep, update->dt, safety);
+    } else if (!warned_crit) {
+      warned_crit = 1;
+      if (comm->me == 0)
+        error->warning(FLERR,
+                       "Fix rock/timestep: timestep {:.6g} exceeds the critical step {:.6g} "
+                       "({:.3f} x critical) at step {}: the run is unstable",
+                       dt, dt_crit, dt / dt_crit, update->ntimestep);
+    }
+  } else if (report && dt > safety * dt_crit && comm->me == 0) {
+    // between the safe and the critical step the scheme is stable; the margin is for the
+    // estimate (contacts that form during the run): a note, not an alarm
+    utils::logmesg(lmp,
+                   "rock/timestep: timestep above the safe step {:.6g} ({} x critical), below "
+                   "the critical step\n",
+                   safety * dt_crit, safety);
   }
-  if (dt > safety * dt_crit && !warned) {
-    warned = 1;
-    if (comm->me == 0)
-      error->warning(FLERR,
-                     "Fix rock/timestep: timestep {:.6g} exceeds the safe step {:.6g} "
-                     "({} x critical {:.6g}): expect an unstable run",
-                     dt, safety * dt_crit, safety, dt_crit);
-  }
+}
+
+/* ----------------------------------------------------------------------
+   as fix dt/reset: the elapsed time is brought up to date before the step changes
+------------------------------------------------------------------------- */
+
+void FixRockTimestep::reset_timestep(double dt)
+{
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
 }
 
 /* ----------------------------------------------------------------------

@@ -30,10 +30,13 @@ class FixRockTimestep : public Fix {
   double memory_usage() override;
 
  private:
+  enum { ERROR, REDUCE, WARN };
   double safety;
   double dt_crit;    // min over bodies of min(sqrt(m/kt), sqrt(I/kr)), before the safety factor
-  int warned;         // the safe step was exceeded (warned once)
-  int warned_crit;    // the critical step itself was exceeded (warned once)
+  int every;         // re-evaluate dt_crit every this many steps (0 = at setup only)
+  int check;         // check the disks for non-finite values and runaways every this many steps
+  int action;        // what a timestep above dt_crit does
+  int warned_crit;    // action warn: the critical step was exceeded (warned once a run)
   int nmax;
   double **k;    // per atom: ROCKDEM::StiffnessSum sums of its contacts and bonds
   int nbodies;   // rigid clumps in the last evaluation
@@ -41,6 +44,8 @@ class FixRockTimestep : public Fix {
   class BondRockPBond *bond;
 
   void evaluate(bool report);
+  void check_disks();
+  void reset_timestep(double);
   double clumps_critical_dt(int clumpbits);
 };
 

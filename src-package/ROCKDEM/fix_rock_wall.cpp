@@ -27,6 +27,7 @@
 
 #include "physics/contact.h"
 #include "physics/wall.h"
+#include "rock_args.h"
 #include "rock_force_visitor.h"
 
 #include <cmath>
@@ -89,7 +90,7 @@ FixRockWall::FixRockWall(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(kw, "kn") == 0 || strcmp(kw, "ks") == 0 || strcmp(kw, "mu") == 0 ||
         strcmp(kw, "thickness") == 0) {
       need(2, kw);
-      const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      const double v = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
       if (strcmp(kw, "kn") == 0) {
         if (v <= 0.0) error->all(FLERR, "Fix rock/wall: kn must be > 0, got {}", v);
         kn_wall = v;
@@ -111,8 +112,8 @@ FixRockWall::FixRockWall(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(kw, "velocity") == 0) {
       need(3, kw);
       mode = VELOCITY;
-      vtarget[0] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      vtarget[1] = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      vtarget[0] = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
+      vtarget[1] = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 2], lmp, "Fix rock/wall");
       iarg += 3;
     } else if (strcmp(kw, "ramp") == 0) {
       need(2, kw);
@@ -144,16 +145,16 @@ FixRockWall::FixRockWall(LAMMPS *lmp, int narg, char **arg) :
           if (utils::strmatch(arg[iarg + 1], "^v_"))
             servo_var = arg[iarg + 1] + 2;
           else
-            servo_target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+            servo_target = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
           have_servo_sigma = true;
         } else if (strcmp(s, "alpha") == 0) {
           if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/wall servo alpha", error);
-          servo_alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+          servo_alpha = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
           if (servo_alpha <= 0.0 || servo_alpha > 1.0)
             error->all(FLERR, "Fix rock/wall servo: alpha must be in (0, 1], got {}", servo_alpha);
         } else if (strcmp(s, "vmax") == 0) {
           if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/wall servo vmax", error);
-          servo_vmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+          servo_vmax = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
           if (servo_vmax <= 0.0)
             error->all(FLERR, "Fix rock/wall servo: vmax must be > 0, got {}", servo_vmax);
         } else if (strcmp(s, "every") == 0) {
@@ -170,15 +171,15 @@ FixRockWall::FixRockWall(LAMMPS *lmp, int narg, char **arg) :
       if (utils::strmatch(arg[iarg + 1], "^v_")) {
         length_var = arg[iarg + 1] + 2;
       } else {
-        stress_length = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        stress_length = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
         if (stress_length <= 0.0)
           error->all(FLERR, "Fix rock/wall: length must be > 0, got {}", stress_length);
       }
       iarg += 2;
     } else if (strcmp(kw, "inward") == 0) {
       need(3, kw);
-      inward[0] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      inward[1] = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      inward[0] = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
+      inward[1] = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 2], lmp, "Fix rock/wall");
       const double len = sqrt(inward[0] * inward[0] + inward[1] * inward[1]);
       if (len == 0.0) error->all(FLERR, "Fix rock/wall: inward direction must not be zero");
       inward[0] /= len;
@@ -228,8 +229,8 @@ void FixRockWall::parse_points(int &iarg, int narg, char **arg)
   xv.clear();
   yv.clear();
   while (iarg + 1 < narg && is_number(arg[iarg]) && is_number(arg[iarg + 1])) {
-    xv.push_back(utils::numeric(FLERR, arg[iarg], false, lmp));
-    yv.push_back(utils::numeric(FLERR, arg[iarg + 1], false, lmp));
+    xv.push_back(ROCKDEM_LMP::numeric(FLERR, arg[iarg], lmp, "Fix rock/wall"));
+    yv.push_back(ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall"));
     iarg += 2;
   }
   if (xv.size() < 2)

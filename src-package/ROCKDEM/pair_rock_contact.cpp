@@ -26,6 +26,7 @@
 #include "update.h"
 
 #include "physics/dynamics.h"
+#include "rock_args.h"
 #include "rock_force_visitor.h"
 
 #include <cmath>
@@ -37,8 +38,8 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 PairRockContact::PairRockContact(LAMMPS *lmp) :
-    PairGranHookeHistory(lmp), thickness(1.0), ball_emod(nullptr), ball_ratio(nullptr),
-    ball_mu(nullptr), law(nullptr), explicit_set(nullptr), law_in(nullptr)
+    PairGranHookeHistory(lmp), thickness(1.0), overlap_max(0.5), ball_emod(nullptr),
+    ball_ratio(nullptr), ball_mu(nullptr), law(nullptr), explicit_set(nullptr), law_in(nullptr)
 {
   size_history = 1;
   single_extra = 2;
@@ -95,7 +96,7 @@ void PairRockContact::allocate_rock()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style rock/contact [thickness t]
+   pair_style rock/contact [thickness t] [overlap f]
 ------------------------------------------------------------------------- */
 
 void PairRockContact::settings(int narg, char **arg)
@@ -104,12 +105,21 @@ void PairRockContact::settings(int narg, char **arg)
   while (iarg < narg) {
     if (strcmp(arg[iarg], "thickness") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rock/contact thickness", error);
-      thickness = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      thickness = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Pair style rock/contact");
       if (thickness <= 0.0)
         error->all(FLERR, "Pair style rock/contact: thickness must be > 0, got {}", thickness);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "overlap") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style rock/contact overlap", error);
+      overlap_max = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Pair style rock/contact");
+      if (overlap_max <= 0.0 || overlap_max > 2.0)
+        error->all(FLERR,
+                   "Pair style rock/contact: overlap must be in (0, 2] (a fraction of the "
+                   "smaller radius), got {}",
+                   overlap_max);
+      iarg += 2;
     } else {
-      error->all(FLERR, "Pair style rock/contact: unknown keyword '{}' (valid: thickness)",
+      error->all(FLERR, "Pair style rock/contact: unknown keyword '{}' (valid: thickness, overlap)",
                  arg[iarg]);
     }
   }
@@ -131,9 +141,9 @@ void PairRockContact::coeff(int narg, char **arg)
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-  const double emod = utils::numeric(FLERR, arg[2], false, lmp);
-  const double ratio = utils::numeric(FLERR, arg[3], false, lmp);
-  const double mu = utils::numeric(FLERR, arg[4], false, lmp);
+  const double emod = ROCKDEM_LMP::numeric(FLERR, arg[2], lmp, "Pair style rock/contact");
+  const double ratio = ROCKDEM_LMP::numeric(FLERR, arg[3], lmp, "Pair style rock/contact");
+  const double mu = ROCKDEM_LMP::numeric(FLERR, arg[4], lmp, "Pair style rock/contact");
   if (emod <= 0.0)
     error->all(FLERR, "Pair style rock/contact: Ec (argument 3) must be > 0, got {}", emod);
   if (ratio <= 0.0)
@@ -209,6 +219,7 @@ void PairRockContact::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
 
+  const bool setup_check = update->setupflag;
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
@@ -240,6 +251,10 @@ void PairRockContact::compute(int eflag, int vflag)
       touch[jj] = 1;
       const ROCKDEM::ContactLaw &c = lawi[type[j]];
       const double r = sqrt(rsq);
+      // coincident disks have no contact normal (NaN forces); a deep overlap at the setup of
+      // a run is a packing or input error, not a contact
+      if (r <= 1e-12 * radsum || (setup_check && radsum - r > overlap_max * MIN(radi, radj)))
+        overlap_error(i, j, r);
       const double rinv = 1.0 / r;
       const double nx = dx * rinv, ny = dy * rinv;    // from i to j
       const double tx = -ny, ty = nx;
@@ -402,14 +417,38 @@ void PairRockContact::read_restart(FILE *fp)
 void PairRockContact::write_restart_settings(FILE *fp)
 {
   fwrite(&thickness, sizeof(double), 1, fp);
+  fwrite(&overlap_max, sizeof(double), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairRockContact::overlap_error(int i, int j, double r) const
+{
+  const double *radius = atom->radius;
+  const tagint *tag = atom->tag;
+  if (r <= 1e-12 * (radius[i] + radius[j]))
+    error->one(FLERR,
+               "Pair style rock/contact: atoms {} and {} are at the same position at step "
+               "{}: a contact needs two centres (remove one, or move them apart)",
+               tag[i], tag[j], update->ntimestep);
+  error->one(FLERR,
+             "Pair style rock/contact: atoms {} and {} overlap by {:.3g} of the smaller "
+             "radius at the setup of the run at step {} (valid: <= {}, pair_style keyword "
+             "overlap): check the packing or the radii",
+             tag[i], tag[j], (radius[i] + radius[j] - r) / MIN(radius[i], radius[j]),
+             update->ntimestep, overlap_max);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void PairRockContact::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) utils::sfread(FLERR, &thickness, sizeof(double), 1, fp, nullptr, error);
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &thickness, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &overlap_max, sizeof(double), 1, fp, nullptr, error);
+  }
   MPI_Bcast(&thickness, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&overlap_max, 1, MPI_DOUBLE, 0, world);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -54,8 +54,10 @@ class PairRockContact : public PairGranHookeHistory {
   }
 
   double thickness;
+  double overlap_max;    // deepest overlap at a run's setup, a fraction of the smaller radius
 
  protected:
+  [[noreturn]] void overlap_error(int i, int j, double r) const;
   double *ball_emod, *ball_ratio, *ball_mu;    // per type, from pair_coeff I I
   ROCKDEM::ContactLaw **law;                   // per type pair, after mixing
   int **explicit_set;                          // I J given directly (no mixing)

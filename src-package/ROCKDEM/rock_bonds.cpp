@@ -23,6 +23,7 @@
 #include "group.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "rock_args.h"
 #include "special.h"
 
 #include <cmath>
@@ -47,7 +48,7 @@ void RockBonds::command(int narg, char **arg)
     error->all(FLERR, "rock/bonds: bond type must be in [1, {}], got {}", atom->nbondtypes, btype);
   if (strcmp(arg[3], "gap") != 0)
     error->all(FLERR, "rock/bonds: expected keyword 'gap' as argument 4, got '{}'", arg[3]);
-  const double gap = utils::numeric(FLERR, arg[4], false, lmp);
+  const double gap = ROCKDEM_LMP::numeric(FLERR, arg[4], lmp, "rock/bonds");
   if (gap < 0.0) error->all(FLERR, "rock/bonds: gap must be >= 0, got {}", gap);
   int clumps = atom->molecule_flag;
   int balance = 0;
@@ -114,6 +115,12 @@ void RockBonds::command(int narg, char **arg)
       const double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1], dz = x[b][2] - x[a][2];
       const double r = sqrt(dx * dx + dy * dy + dz * dz);
       if (r - radius[a] - radius[b] >= gap) continue;
+      // a bond between coincident disks has no direction: its forces would be NaN
+      if (r <= 1e-12 * (radius[a] + radius[b]))
+        error->one(FLERR,
+                   "rock/bonds: atoms {} and {} are at the same position: they cannot "
+                   "be bonded (remove one, or move them apart)",
+                   tag[a], tag[b]);
       bool bonded = false;
       for (int k = 0; k < nspecial[i][0]; k++)
         if (special[i][k] == tag[j]) bonded = true;

@@ -7,7 +7,8 @@
                                           variables, those after redefinable as equal-style
                                           ones (if equal-style) or strings, which a deck can
                                           define again; the match variables as comments),
-                                          then delete the previous checkpoint
+                                          then delete the previous checkpoint; a match entry
+                                          PREFIX* matches every variable named PREFIX...
    rock/checkpoint load BASE              define the variables of BASE.vars (deleting any of the
                                           same name first)
    rock/checkpoint check BASE             error unless each match variable of BASE.vars has the
@@ -35,11 +36,13 @@
 #include "update.h"
 #include "variable.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -102,17 +105,38 @@ void RockCheckpoint::save(const std::string &base, int nvar, char **vars)
   // deck variables first: an error here must not leave a half-made checkpoint
   std::string body;
   bool match = false, redefinable = false;
+  // a match entry PREFIX* stands for every variable whose name begins with PREFIX (a parameter
+  // set's p_ values: one added to a set is matched without a change to the decks)
+  std::vector<std::string> names;
   for (int k = 0; k < nvar; k++) {
-    if (strcmp(vars[k], "match") == 0) {
+    const std::string w = vars[k];
+    if (w == "match") match = true;
+    if (!match || w.size() < 2 || w.back() != '*') {
+      names.push_back(w);
+      continue;
+    }
+    const std::string prefix = w.substr(0, w.size() - 1);
+    std::vector<std::string> found;
+    for (int iv = 0; iv < input->variable->nvar; iv++)
+      if (strncmp(input->variable->names[iv], prefix.c_str(), prefix.size()) == 0)
+        found.emplace_back(input->variable->names[iv]);
+    std::sort(found.begin(), found.end());
+    body += fmt::format("# match-prefix {}\n", prefix);
+    names.insert(names.end(), found.begin(), found.end());
+  }
+  match = false;
+  for (const auto &wname : names) {
+    const char *name = wname.c_str();
+    if (wname == "match") {
       match = true;
       continue;
     }
-    if (strcmp(vars[k], "redefinable") == 0 && !match) {
+    if (wname == "redefinable" && !match) {
       redefinable = true;
       continue;
     }
-    const int iv = input->variable->find(vars[k]);
-    if (iv < 0) error->all(FLERR, "rock/checkpoint save: variable {} does not exist", vars[k]);
+    const int iv = input->variable->find(name);
+    if (iv < 0) error->all(FLERR, "rock/checkpoint save: variable {} does not exist", name);
     std::string value;
     // redefinable: a deck may define the variable again after a load (index variables cannot
     // be), and an equal-style one reads as without the checkpoint (LAMMPS gives ${name} and
@@ -123,17 +147,17 @@ void RockCheckpoint::save(const std::string &base, int nvar, char **vars)
     if (!match && input->variable->equalstyle(iv)) {
       value = fmt::format("{:.17g}", input->variable->compute_equal(iv));
     } else {
-      const char *s = input->variable->retrieve(vars[k]);
-      if (!s) error->all(FLERR, "rock/checkpoint save: variable {} has no value", vars[k]);
+      const char *s = input->variable->retrieve(name);
+      if (!s) error->all(FLERR, "rock/checkpoint save: variable {} has no value", name);
       value = s;
     }
     if (value.empty() || value.find_first_of(" \t\n\"'") != std::string::npos)
       error->all(FLERR, "rock/checkpoint save: the value of variable {} ('{}') must be one word",
-                 vars[k], value);
+                 name, value);
     if (match)
-      body += fmt::format("# match {} {}\n", vars[k], value);
+      body += fmt::format("# match {} {}\n", name, value);
     else
-      body += fmt::format("variable {} {} {}\n", vars[k], style, value);
+      body += fmt::format("variable {} {} {}\n", name, style, value);
   }
 
   const bigint step = update->ntimestep;
@@ -201,10 +225,18 @@ void RockCheckpoint::check(const std::string &base)
     std::ifstream in(varsfile);
     if (!in) msg = fmt::format("cannot read {}", varsfile);
     std::string line;
+    std::vector<std::string> prefixes;
+    std::set<std::string> saved;
     while (msg.empty() && std::getline(in, line)) {
       std::istringstream ls(line);
       std::string w1, w2, name, value;
-      if (!(ls >> w1 >> w2 >> name >> value) || w1 != "#" || w2 != "match") continue;
+      if (!(ls >> w1 >> w2 >> name)) continue;
+      if (w1 == "#" && w2 == "match-prefix") {
+        prefixes.push_back(name);
+        continue;
+      }
+      if (!(ls >> value) || w1 != "#" || w2 != "match") continue;
+      saved.insert(name);
       const char *now = input->variable->retrieve(name.c_str());
       if (!now)
         msg = fmt::format("{} was saved with {} = {}, which is not defined now", varsfile, name,
@@ -214,6 +246,15 @@ void RockCheckpoint::check(const std::string &base)
                           "the same command (or remove {})", varsfile, name, value, name, now,
                           varsfile);
     }
+    // a value of the set defined now that the checkpoint did not have (e.g. -var p_new 1)
+    for (const auto &prefix : prefixes)
+      for (int iv = 0; msg.empty() && iv < input->variable->nvar; iv++) {
+        const char *name = input->variable->names[iv];
+        if (strncmp(name, prefix.c_str(), prefix.size()) == 0 && !saved.count(name))
+          msg = fmt::format("{} was saved without {}, this run has {} = {}: a resume must be the "
+                            "same command (or remove {})",
+                            varsfile, name, name, input->variable->retrieve(name), varsfile);
+      }
   }
   int n = msg.size();
   MPI_Bcast(&n, 1, MPI_INT, 0, world);

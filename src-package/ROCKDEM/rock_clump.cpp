@@ -38,6 +38,7 @@
 #include "variable.h"
 
 #include "physics/clump.h"
+#include "rock_args.h"
 
 #include <algorithm>
 #include <cmath>
@@ -136,11 +137,11 @@ void RockClump::command(int narg, char **arg)
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/clump " + key, error);
     const char *val = arg[iarg + 1];
     if (key == "radius") {
-      sp.radius = utils::numeric(FLERR, val, false, lmp);
+      sp.radius = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
       if (sp.radius <= 0.0) error->all(FLERR, "Rock/clump: radius must be > 0, got {}", sp.radius);
       have_radius = true;
     } else if (key == "sd") {
-      sp.sd = utils::numeric(FLERR, val, false, lmp);
+      sp.sd = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
       if (sp.sd < 0.0) error->all(FLERR, "Rock/clump: sd must be >= 0, got {}", sp.sd);
     } else if (key == "seed") {
       const bigint s = utils::bnumeric(FLERR, val, false, lmp);
@@ -148,11 +149,11 @@ void RockClump::command(int narg, char **arg)
       sp.seed = (uint64_t) s;
       have_seed = true;
     } else if (key == "fraction") {
-      sp.target = utils::numeric(FLERR, val, false, lmp);
+      sp.target = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
       if (sp.target < 0.0 || sp.target > 1.0)
         error->all(FLERR, "Rock/clump: fraction must be in [0, 1], got {}", sp.target);
     } else if (key == "gap") {
-      gap = utils::numeric(FLERR, val, false, lmp);
+      gap = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
       if (gap < 0.0) error->all(FLERR, "Rock/clump: gap must be >= 0, got {}", gap);
     } else if (key == "mode") {
       if (strcmp(val, "clump") == 0)

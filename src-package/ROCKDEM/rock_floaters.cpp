@@ -22,6 +22,7 @@
 #include "variable.h"
 
 #include "physics/floaters.h"
+#include "rock_args.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,7 +68,7 @@ void RockFloaters::command(int narg, char **arg)
       iarg += 2;
     } else if (key == "overlap") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/floaters overlap", error);
-      fp.overlap = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      fp.overlap = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "rock/floaters");
       if (!(fp.overlap >= 0.0 && fp.overlap <= 0.1))
         error->all(FLERR,
                    "Rock/floaters: overlap must be in [0, 0.1] (a fraction of the radius), got {}",
@@ -75,7 +76,7 @@ void RockFloaters::command(int narg, char **arg)
       iarg += 2;
     } else if (key == "max") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/floaters max", error);
-      fp.max_growth = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      fp.max_growth = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "rock/floaters");
       if (!(fp.max_growth > 0.0 && fp.max_growth <= 1.0))
         error->all(FLERR, "Rock/floaters: max must be in (0, 1] (a fraction of the radius), got {}",
                    fp.max_growth);
@@ -83,10 +84,10 @@ void RockFloaters::command(int narg, char **arg)
     } else if (key == "box") {
       if (iarg + 5 > narg) utils::missing_cmd_args(FLERR, "rock/floaters box", error);
       fp.have_box = true;
-      fp.xlo = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      fp.xhi = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      fp.ylo = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-      fp.yhi = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
+      fp.xlo = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "rock/floaters");
+      fp.xhi = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 2], lmp, "rock/floaters");
+      fp.ylo = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 3], lmp, "rock/floaters");
+      fp.yhi = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 4], lmp, "rock/floaters");
       if (!(fp.xhi > fp.xlo && fp.yhi > fp.ylo) ||
           !std::isfinite(fp.xlo + fp.xhi + fp.ylo + fp.yhi))
         error->all(FLERR,

@@ -99,11 +99,21 @@ def test_critical_timestep_value_and_report(lmp):
     assert "WARNING: Fix rock/timestep" not in res.output
 
 
-@pytest.mark.parametrize("factor,warned", [(0.9, True), (1.1, True), (0.7, False)])
-def test_timestep_above_safe_step_is_warned(lmp, factor, warned):
-    """safety 0.8: 0.9 and 1.1 x critical exceed the safe step and are warned about."""
-    res = lmp(two_disk_dt_deck(factor))
-    assert ("WARNING: Fix rock/timestep: timestep" in res.output) == warned
+@pytest.mark.parametrize("factor,noted", [(0.9, True), (0.7, False)])
+def test_timestep_above_safe_step_is_noted(lmp, factor, noted):
+    """safety 0.8: 0.9 x critical is above the safe step and below the critical one: a line in
+    the log of every run, not a warning."""
+    # the deck's first run (run 0) is at the default step; then two runs at factor x critical
+    res = lmp(two_disk_dt_deck(factor) + "run 5\n")
+    assert res.output.count("rock/timestep: timestep above the safe step") == (2 if noted else 0)
+    assert "WARNING: Fix rock/timestep" not in res.output
+
+
+def test_timestep_above_critical_step_is_an_error(lmp):
+    res = lmp(two_disk_dt_deck(1.1), check=False)
+    assert res.returncode != 0
+    assert "Fix rock/timestep: timestep" in res.error_message()
+    assert "exceeds the critical step" in res.error_message()
 
 
 def clump_dt_deck(gap, newton="on"):

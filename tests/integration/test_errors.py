@@ -239,6 +239,33 @@ CASES = [
      r"Fix rock/timestep: unknown keyword 'foo'"),
     ("ts-no-rock-styles", NO_ROCK_STYLES,
      r"Fix rock/timestep needs pair_style rock/contact or bond_style rock/pbond"),
+    ("ts-check-neg", bond_deck(extra="fix ts all rock/timestep check -1"),
+     r"Fix rock/timestep: check must be >= 0 .*got -1"),
+    ("ts-action-bad", bond_deck(extra="fix ts all rock/timestep action maybe"),
+     r"Fix rock/timestep action: expected error, reduce or warn, got 'maybe'"),
+    # ---- accepted without effect ------------------------------------------------------------
+    ("crack-no-pbond", pair_deck(extra="fix c all rock/crack every 1"),
+     r"Fix rock/crack records the bonds that bond_style rock/pbond breaks, and there is no "
+     r"rock/pbond bond style \(bond style: none\)"),
+    ("circle-outside-box", bond_deck(extra="compute cc all rock/circle 1.0 1.0 0.01\n"
+                                           "thermo_style custom step c_cc[1][1]"),
+     r"Compute rock/circle cc: circle 1 \(x 1 y 1 r 0.01\) lies wholly outside the box"),
+    # ---- overflow, coincident and deeply overlapping disks --------------------------------
+    ("pc-Ec-1e308", pair_deck(pcoeff="pair_coeff * * 1e308 2.5 0.5"),
+     P + r": argument .1e308. is out of range \(valid: magnitude <= 1e\+100\)"),
+    ("bc-Ec-1e308", bond_deck("1 1e308 2.5 1.0 6.8e6 0 6.8e6 0"),
+     B + r": argument .1e308. is out of range \(valid: magnitude <= 1e\+100\)"),
+    ("bc-sigma-1e308", bond_deck("1 1.4e9 2.5 1.0 1e308 0 6.8e6 0"),
+     B + r": argument .1e308. is out of range \(valid: magnitude <= 1e\+100\)"),
+    ("pair-coincident", header() + two_disks(gap=-2e-3) + GOOD_PAIR + TAIL + "\nrun 10\n",
+     P + r": atoms 1 and 2 are at the same position at step 0"),
+    ("pair-deep-overlap", header() + two_disks(gap=-1e-3) + GOOD_PAIR + TAIL + "\nrun 10\n",
+     P + r": atoms 1 and 2 overlap by 1 of the smaller radius at the setup .*valid: <= 0.5"),
+    ("pair-overlap-kw", pair_deck(pstyle="pair_style rock/contact overlap 3"),
+     P + r": overlap must be in \(0, 2\] .*got 3"),
+    ("bonds-coincident", header() + two_disks(gap=-2e-3) + GOOD_PAIR + GOOD_BSTYLE + "\n" +
+     GOOD_BCOEFF + "\nneighbor 1e-4 bin\nrock/bonds all all 1 gap 1e-5\n",
+     r"rock/bonds: atoms 1 and 2 are at the same position: they cannot be bonded"),
 ]
 
 
@@ -267,7 +294,8 @@ def test_malformed_input_is_a_clear_error(lmp, deck, pattern):
 
 # run-time checks and error->one paths must also stop cleanly on 2 ranks (no deadlock)
 MPI_IDS = ["bond-in-rigid-clump", "bond-special-not-111", "crack-two-instances",
-           "crack-bad-file", "bc-Ec-zero", "ts-no-rock-styles"]
+           "crack-bad-file", "bc-Ec-zero", "ts-no-rock-styles", "pair-coincident",
+           "pair-deep-overlap"]
 MPI_CASES = [c for c in CASES if c[0] in MPI_IDS]
 
 

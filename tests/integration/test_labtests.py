@@ -201,16 +201,52 @@ def test_brazilian_fmax_is_frozen_at_the_split(tests_done):
     assert r["sigma_t_MPa"] * (1 - 1e-9) <= dv["sigma_t_MPa"] <= 1.1 * r["sigma_t_MPa"]
 
 
-def test_compression_on_two_ranks(specimen, tmp_path):
-    out, g = specimen
-    (tmp_path / "clumps.rigid").write_bytes((out / "clumps.rigid").read_bytes())
-    r = runner.run_deck("compression.lmp", {"set": "sulfaset-clumped",
-                                            "spec": out / "specimen.restart", "sigma3": 0.0,
-                                            "speed": 0.4, "out": tmp_path},
-                        tmp_path, np_ranks=2, quiet=True)
-    t = report.load_test("compression", tmp_path / "timeseries.txt", log=tmp_path / "log.lammps")
-    assert t["derived"]["peak_MPa"] > 0 and (tmp_path / "cracks.txt").exists()
+def _ucs(specimen, out, ranks, **extra):
+    spec_dir, _ = specimen
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "clumps.rigid").write_bytes((spec_dir / "clumps.rigid").read_bytes())
+    v = dict({"set": "sulfaset-clumped", "spec": spec_dir / "specimen.restart", "sigma3": 0.0,
+              "speed": 0.4, "out": out}, **extra)
+    r = runner.run_deck("compression.lmp", v, out, np_ranks=ranks, quiet=True)
     assert r["steps"] > 0
+    return report.load_test("compression", out / "timeseries.txt", log=out / "log.lammps")
+
+
+def test_compression_two_ranks_identical_before_the_first_crack(specimen, tests_done, tmp_path):
+    """Undamped, 1 and 2 ranks give the same record up to the first crack: the stresses and
+    strains of the platens bit for bit, the lateral strain to round-off. With the decks' local damping (0.7) they
+    differ by up to 6.5e-4 of the stress before the first crack (measured, 8 x 16 mm, seed 3):
+    the sign(v) of local damping turns a round-off difference into a finite one; where that
+    difference enters was not found."""
+    # maxsteps is a step number (the test starts at the step genesis ended): 30000 steps more
+    start = int(np.loadtxt(tests_done["ucs"][0] / "timeseries.txt", max_rows=1)[0])
+    t = {n: _ucs(specimen, tmp_path / f"r{n}", n, damping=0.0,
+                 maxsteps=start + 30000)["series"] for n in (1, 2)}
+    cracked = t[1]["cracks_total"] > 0
+    first = int(np.argmax(cracked)) if cracked.any() else len(cracked)
+    print(f"identical rows: {first} of {len(cracked)}, stress up to "
+          f"{t[1]['axial_stress_MPa'][:first].max():.3f} MPa")
+    assert first > 10, "loaded elastically (to about 40 % of the peak) before the first crack"
+    for key in ("step", "axial_strain", "axial_stress_MPa", "cracks_total"):
+        np.testing.assert_array_equal(t[1][key][:first], t[2][key][:first], err_msg=key)
+    # the lateral strain is a reduction over the outermost disks: round-off (1e-14 measured)
+    np.testing.assert_allclose(t[1]["lateral_strain"][:first], t[2]["lateral_strain"][:first],
+                               rtol=1e-9, atol=1e-13)
+
+
+def test_compression_on_two_ranks(specimen, tests_done, tmp_path):
+    """With damping, after the first crack the runs diverge (chaos): on one specimen the peak
+    stays close and the failure is of the same kind."""
+    t2 = _ucs(specimen, tmp_path, 2)
+    d1 = tests_done["ucs"][0]
+    t1 = report.load_test("compression", d1 / "timeseries.txt", log=d1 / "log.lammps")
+    p1, p2 = t1["derived"]["peak_MPa"], t2["derived"]["peak_MPa"]
+    print(f"peak 1 rank {p1:.4f}, 2 ranks {p2:.4f} MPa")
+    # one realization each; the seed-to-seed sd of sigma_c at this size is about 8 %
+    assert abs(p2 / p1 - 1) < 0.25
+    c1, c2 = t1["series"]["cracks_total"][-1], t2["series"]["cracks_total"][-1]
+    assert 0.5 < c2 / c1 < 2, "a comparable crack count at the stop"
+    assert t2["derived"]["post_peak"] and t1["derived"]["post_peak"]
 
 
 @pytest.mark.parametrize("var, value, message", [

@@ -209,6 +209,27 @@ def test_resume_refuses_another_command(tmp_path, specimen):
         runner.compression(PSET, spec, 0.0, 0.1, out, checkpoint=3000, quiet=True)
 
 
+def test_resume_refuses_another_material_value(tmp_path, specimen):
+    """Every value of the parameter set is matched (p_*), the ones given by -var too: a kill
+    and a rerun with another friction is an error, not a run that mixes two materials."""
+    spec = specimen / "specimen.restart"
+    out = tmp_path / "killed"
+    prepare(specimen, out)
+    src = call("compression", spec, out, 1, 0.05, 3000)
+    kill_after_checkpoint(src, out, seed=3, delay=(0.02, 0.2))
+    v = {"set": PSET, "spec": spec, "sigma3": 0.0, "speed": 0.05, "out": out,
+         "checkpoint": 3000}
+    with pytest.raises(runner.RunError, match=r"saved with p_mu = 0.75, this run has p_mu = 0.3"):
+        runner.run_deck("compression.lmp", dict(v, p_mu=0.3), out, quiet=True)
+    # a value the set does not have, added on the command line
+    with pytest.raises(runner.RunError, match=r"saved without p_extra, this run has p_extra = 1"):
+        runner.run_deck("compression.lmp", dict(v, p_extra=1), out, quiet=True)
+    assert (out / "checkpoint.vars").exists(), "the checkpoint is kept"
+    res = runner.run_deck("compression.lmp", v, out, quiet=True)    # the same command resumes
+    assert res["peak_stress_MPa"] > 0
+    assert "resuming from the checkpoint" in (out / "log.lammps").read_text()
+
+
 def test_checkpoint_zero_writes_none(tmp_path, specimen):
     out = tmp_path / "nock"
     prepare(specimen, out)

@@ -5,6 +5,7 @@ contrast stays bounded at the recommended step; one-disk and large rigid clumps 
 without NaN or lost atoms; grazing wall contacts gain no energy; the energy balance of a
 specimen crushed between platens closes within 1 %."""
 import importlib.util
+import re
 from pathlib import Path
 
 import pytest
@@ -31,6 +32,32 @@ def test_timestep_above_critical_is_warned_before_the_first_step(tmp_path):
     # the warning comes at the setup, before the energy grows
     r = S.vibration(tmp_path, "dt2.0", 12, 14, 2.0, 5000)
     assert r["warned_before_first_step"] and r["diverged"]
+
+
+def test_timestep_above_critical_is_an_error_by_default(tmp_path):
+    """The default action: the run stops at the setup, before its first step, with the valid
+    range; no thermo row of the run is written."""
+    r = S.vibration(tmp_path, "dt1.1err", 12, 14, 1.1, 2000, action="error")
+    assert r["error"] and "exceeds the critical step" in r["error"]
+    assert "valid: timestep <=" in r["error"] and "x critical) at step 0" in r["error"]
+
+
+def test_timestep_above_critical_reduced_on_request(tmp_path):
+    """action reduce: the step is set to safety x critical with a warning and the run stays
+    bounded at 2 x (which diverges when left alone, above)."""
+    r = S.vibration(tmp_path, "dt2.0red", 12, 14, 2.0, 5000, action="reduce")
+    assert r["error"] is None and not r["diverged"]
+    assert r["max_rel_energy_change"] < 0.1
+
+
+def test_runaway_stops_with_the_atom(tmp_path):
+    """10 x critical left to run (action warn): the disk check stops it within the first
+    hundred steps, naming an atom and the step, not after the box has blown up."""
+    r = S.vibration(tmp_path, "dt10", 12, 14, 10.0, 200000, action="warn")
+    assert r["error"], "a runaway is an error"
+    m = re.search(r"atom (\d+) (moves|has a non-finite) .* at step (\d+)", r["error"])
+    assert m, r["error"]
+    assert int(m.group(3)) <= 1000
 
 
 def test_stiffness_contrast_stays_bounded(tmp_path):

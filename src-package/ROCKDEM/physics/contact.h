@@ -9,6 +9,11 @@
 
 namespace ROCKDEM {
 
+// largest modulus, stiffness ratio or strength the styles accept: far above any rock in any
+// units, and far enough below the double range that forces, energies and the critical step
+// stay finite (1e308 overflows to inf and the run goes on to NaN)
+constexpr double ARG_MAX = 1e100;
+
 // two springs in series (PFC's rule for ball-ball and ball-wall stiffness)
 inline double series(double k1, double k2)
 {
