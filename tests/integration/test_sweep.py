@@ -165,6 +165,20 @@ def test_sweep_killed_and_resumed(lmp, tmp_path):
     assert {k: v for k, v in again.items() if not k.endswith("run.json")} == \
         {k: v for k, v in after.items() if not k.endswith("run.json")}
 
+    # another specimen width: no finished run matches the new specification, so none is
+    # reused (a stale run would give the old series under the new width)
+    spec.write_text(TINY.replace("width_mm: 8", "width_mm: 7.5"))
+    p = _cli(args)
+    log = p.communicate(timeout=600)[0]
+    assert p.returncode == 0 and "0 already finished, 4 to do" in log, log
+    recs = [json.loads((out / k).read_text()) for k in runs]
+    assert all(r["key"]["W"] == pytest.approx(0.0075) for r in recs)
+    # each run's specimen was made anew at that width, and its tests read that specimen
+    assert all(r["genesis"]["width_m"] == pytest.approx(0.0075) for r in recs)
+    assert len(list(out.glob("specimens/*/seed*/genesis.done"))) == 4
+    study = json.loads(collect.read_text())["studies"]["tiny"]
+    assert study["width_mm"] == 7.5 and all(n == 2 for n in study["ratio_t_c"]["n"])
+
 
 def test_findings_page_verdicts(tmp_path):
     """The findings page judges each finding by its stated rule: synthetic results with every

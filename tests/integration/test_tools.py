@@ -377,3 +377,134 @@ def test_plate_example_runs(lmp):
     r = run_cli("plot-cracks", out / "cracks.txt", out / "dump.plate", "-o", out / "map.png")
     assert r.returncode == 0, r.stderr
     assert (out / "map.png").stat().st_size > 10000
+
+
+# ------------------------------------------------------------- bad arguments: messages, not tracebacks
+
+@pytest.mark.parametrize("args, message", [
+    (["cracks", "{cracks}", "--bins", "0"], "--bins: 0 must be >= 1"),
+    (["calibrate", "--set", "nosuchset", "-o", "{tmp}/cal"], "unknown parameter set 'nosuchset'"),
+    (["calibrate", "--set", "sulfaset-clumped", "--seeds", "abc", "-o", "{tmp}/cal"],
+     "'abc' is not a comma-separated list of integers"),
+    (["calibrate", "--set", "sulfaset-clumped", "--width", "-0.01", "-o", "{tmp}/cal"],
+     "-0.01 must be a finite number > 0"),
+    (["calibrate", "--set", "sulfaset-clumped", "--sigma3", "0,x", "-o", "{tmp}/cal"],
+     "'0,x' is not a comma-separated list of numbers"),
+    (["calibrate", "--set", "sulfaset-clumped", "--jobs", "0", "-o", "{tmp}/cal"],
+     "0 must be >= 1"),
+    (["derive", "brazilian", "{tmp}/ts.txt", "--log", "{tmp}/nothere.log"],
+     "--log '{tmp}/nothere.log' not found"),
+    (["derive", "brazilian", "{tmp}/ts.txt", "--diameter", "0.03", "--thickness", "0"],
+     "--thickness: 0 must be a finite number > 0"),
+    (["derive", "compression", "{tmp}/nothere.txt"], "nothere.txt"),
+    (["findings", "--parametric", "{tmp}/empty.json", "-o", "{tmp}/f.md"],
+     "is not a parametric summary (not valid JSON"),
+    (["findings", "--parametric", "{tmp}/nostudies.json", "-o", "{tmp}/f.md"], "holds no studies"),
+    (["sweep", "{tmp}/bad.yaml", "-o", "{tmp}/sw"], "is not valid YAML"),
+    (["report", "{tmp}/nothere.json", "-o", "{tmp}/rep"], "nothere.json"),
+])
+def test_cli_bad_arguments_are_messages(tmp_path, crackfile, args, message):
+    (tmp_path / "empty.json").write_text("")
+    (tmp_path / "nostudies.json").write_text("{}")
+    (tmp_path / "bad.yaml").write_text("study: [unclosed\n  base: x: y\n")
+    (tmp_path / "ts.txt").write_text("# step force_N_per_m\n0 0\n100 1\n")
+    fill = {"tmp": str(tmp_path), "cracks": str(crackfile)}
+    r = run_cli(*[a.format(**fill) for a in args])
+    assert r.returncode in (1, 2), (r.returncode, r.stderr)
+    assert "Traceback" not in r.stderr + r.stdout, r.stderr
+    assert message.format(**fill) in r.stderr, r.stderr
+    assert not (tmp_path / "cal" / "report.md").exists()
+
+
+def test_cli_plot_cracks_into_a_new_folder(tmp_path, crackfile):
+    """-o into a folder that does not exist yet: the folder is made."""
+    d = tmp_path / "dump.txt"
+    d.write_text(dump_text(0, DISKS))
+    png = tmp_path / "new" / "deeper" / "map.png"
+    r = run_cli("plot-cracks", crackfile, d, "-o", png)
+    assert r.returncode == 0, r.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_calibrate_refuses_a_folder_of_other_settings(tmp_path):
+    """A folder holds one calibration: other seeds are refused (the old report and seed folders
+    would be mixed with the new), --force replaces them, the same settings go on."""
+    from rockdem_tools import calibrate as cal
+    out = tmp_path / "cal"
+    settings = {"set": "sulfaset-clumped", "seeds": [1, 2]}
+    out.mkdir()
+    cal._guard_folder(out, settings, force=False)
+    (out / "seed1").mkdir()
+    (out / "report.md").write_text("old")
+    cal._guard_folder(out, settings, force=False)        # the same settings: resume
+    assert (out / "seed1").is_dir()
+    with pytest.raises(ToolError, match=r"holds the results of other settings \(seeds \[1, 2\] "
+                                        r"-> \[2, 3\]\); choose another folder, or --force"):
+        cal._guard_folder(out, dict(settings, seeds=[2, 3]), force=False)
+    assert (out / "seed1").is_dir() and (out / "report.md").read_text() == "old"
+    cal._guard_folder(out, dict(settings, seeds=[2, 3]), force=True)
+    assert not (out / "seed1").exists() and not (out / "report.md").exists()
+    assert json.loads((out / cal.SETTINGS).read_text())["seeds"] == [2, 3]
+    # results from before the settings record are not overwritten silently either
+    old = tmp_path / "old"
+    (old / "seed4").mkdir(parents=True)
+    with pytest.raises(ToolError, match="results without a settings record"):
+        cal._guard_folder(old, settings, force=False)
+    r = run_cli("calibrate", "--set", "sulfaset-clumped", "--seeds", "7", "-o", old)
+    assert r.returncode == 1 and "holds the results of other settings" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+# ------------------------------------------------------------- what the figures show
+
+@pytest.fixture
+def captured(monkeypatch):
+    """The figures the plot functions save, kept open for inspection (and still written)."""
+    import matplotlib.figure
+    figs = []
+    real = matplotlib.figure.Figure.savefig
+
+    def keep(self, *a, **k):
+        figs.append(self)
+        return real(self, *a, **k)
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", keep)
+    return figs
+
+
+def test_crack_map_shows_every_crack_and_disk(tmp_path, crackfile, captured):
+    from matplotlib.collections import EllipseCollection, LineCollection
+    from rockdem_tools import plots
+    cr = rio.read_cracks(crackfile)
+    d = tmp_path / "dump.txt"
+    d.write_text(dump_text(0, DISKS))
+    plots.plot_crack_map(cr, rio.read_dump(d)[-1], tmp_path / "map.png")
+    ax = captured[-1].axes[0]
+    assert ax.get_xlabel() == "x (mm)" and ax.get_ylabel() == "y (mm)"
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert labels == ["tension (4)", "shear (2)"]
+    segs = [c for c in ax.collections if isinstance(c, LineCollection)]
+    assert sorted(len(c.get_segments()) for c in segs) == [2, 4]
+    disks = [c for c in ax.collections if isinstance(c, EllipseCollection)]
+    assert len(disks) == 1 and len(disks[0].get_offsets()) == len(DISKS)
+    # every disk centre (mm) inside the axes
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    for _, _, x, y, *_ in DISKS:
+        assert x0 < x * 1e3 < x1 and y0 < y * 1e3 < y1
+    # and every crack midpoint
+    for c in segs:
+        for s in c.get_segments():
+            mx, my = np.mean(s, axis=0)
+            assert x0 < mx < x1 and y0 < my < y1
+
+
+def test_rose_counts_every_crack_twice(tmp_path, crackfile, captured):
+    """Folded to [0, 180) and mirrored: each crack is one bar height in each half."""
+    from rockdem_tools import plots
+    cr = rio.read_cracks(crackfile)
+    plots.plot_rose(cr, tmp_path / "rose.png", nbins=6)
+    ax = captured[-1].axes[0]
+    heights = sum(p.get_height() for p in ax.patches)
+    assert heights == pytest.approx(2 * len(cr))
+    assert "6 cracks" in ax.get_title() and "30 deg bins" in ax.get_title()
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["tension", "shear"]

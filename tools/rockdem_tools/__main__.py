@@ -47,6 +47,7 @@ def _cmd_plot_cracks(args):
                             f"{', '.join(str(s.step) for s in snaps[:10])}"
                             f"{' ...' if len(snaps) > 10 else ''})")
         snap = match[0]
+    os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
     plots.plot_crack_map(cr, snap, args.output)
     print(f"wrote {args.output}")
     return 0
@@ -59,6 +60,8 @@ def _cmd_derive(args):
         ser = rio.read_series(args.file, required=("axial_strain", "axial_stress_MPa"))
         d = lt.derive_compression(ser, method=args.method, frac=args.frac)
     else:
+        if args.log and not os.path.isfile(args.log):
+            raise ToolError(f"derive: --log '{args.log}' not found")
         res = rio.read_results(args.log) if args.log else {}
         if args.diameter is None:
             if "diameter_m" not in res:
@@ -115,6 +118,55 @@ def _cmd_specimen(args):
     return 0
 
 
+def _pos_float(text):
+    """A finite number > 0 (sizes, speeds, thicknesses)."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (v > 0 and v < float("inf")):
+        raise argparse.ArgumentTypeError(f"{text} must be a finite number > 0")
+    return v
+
+
+def _fraction(text):
+    v = _pos_float(text)
+    if v >= 1:
+        raise argparse.ArgumentTypeError(f"{text} must be in (0, 1)")
+    return v
+
+
+def _pos_int(text):
+    v = _nonneg_int(text)
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"{v} must be >= 1")
+    return v
+
+
+def _csv(text, kind, what, example):
+    try:
+        return [kind(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a comma-separated list of {what} "
+                                         f"(e.g. {example})") from None
+
+
+def _seed_list(text):
+    """Comma-separated seeds, each an integer >= 1, none twice."""
+    seeds = _csv(text, int, "integers", "1,2,3")
+    if any(k < 1 for k in seeds) or len(set(seeds)) != len(seeds):
+        raise argparse.ArgumentTypeError(f"{text}: seeds must be >= 1 and distinct")
+    return seeds
+
+
+def _mpa_list(text):
+    """Comma-separated confining stresses in MPa, each >= 0."""
+    vals = _csv(text, float, "numbers", "MPa: 0,2,3")
+    if any(not (v >= 0 and v < float("inf")) for v in vals):
+        raise argparse.ArgumentTypeError(f"{text}: confining stresses must be finite and >= 0")
+    return vals
+
+
 def _nonneg_int(text):
     try:
         v = int(text)
@@ -127,13 +179,14 @@ def _nonneg_int(text):
 
 def _cmd_calibrate(args):
     from . import calibrate, report
-    seeds = [int(s) for s in args.seeds.split(",")]
-    sig3 = [float(s) * 1e6 for s in args.sigma3.split(",")]
+    seeds = args.seeds
+    sig3 = [s * 1e6 for s in args.sigma3]
     summary, wall = calibrate.calibrate(args.set, seeds, args.width, args.height, args.outdir,
                                         sigma3s=sig3, speed=args.speed,
                                         braz_speed=args.braz_speed, jobs=args.jobs,
                                         json_name=args.json_name, jaws=args.jaws,
-                                        resume=args.resume, clump_select=args.clump_select,
+                                        resume=args.resume, force=args.force,
+                                        clump_select=args.clump_select,
                                         stamping={"clump_order": args.clump_order,
                                                   "clump_retake": args.clump_retake == "yes",
                                                   "clump_max": args.clump_max})
@@ -237,10 +290,10 @@ def build_parser():
     dm = sub.add_parser("demo", help="the calibration demo: a sulfaset-clumped specimen, UCS, "
                         "biaxial at 2 and 3 MPa, Brazilian, envelope and report")
     dm.add_argument("--outdir", default="results/demo", help="output folder (results/demo)")
-    dm.add_argument("--width", type=float, default=0.015, help="specimen width, m (0.015)")
-    dm.add_argument("--height", type=float, default=0.03, help="specimen height, m (0.03)")
+    dm.add_argument("--width", type=_pos_float, default=0.015, help="specimen width, m (0.015)")
+    dm.add_argument("--height", type=_pos_float, default=0.03, help="specimen height, m (0.03)")
     dm.add_argument("--seed", type=int, default=1, help="seed (1)")
-    dm.add_argument("--jobs", type=int, default=2, help="tests run side by side (2)")
+    dm.add_argument("--jobs", type=_pos_int, default=2, help="tests run side by side (2)")
     dm.set_defaults(func=_cmd_demo)
 
     sp = sub.add_parser("specimen", help="specimen report (JSON + PNG) of a genesis folder")
@@ -250,13 +303,13 @@ def build_parser():
 
     cal = sub.add_parser("calibrate", help="ensemble calibration of a parameter set")
     cal.add_argument("--set", required=True, help="parameter set (inputs/params/<set>.lmp)")
-    cal.add_argument("--seeds", default="1,2,3,4,5", help="comma-separated seeds")
-    cal.add_argument("--width", type=float, default=0.015, help="specimen width, m")
-    cal.add_argument("--height", type=float, default=0.03, help="specimen height, m")
-    cal.add_argument("--sigma3", default="0,2,3", help="confining stresses, MPa")
-    cal.add_argument("--speed", type=float, default=0.025,
+    cal.add_argument("--seeds", type=_seed_list, default="1,2,3,4,5", help="comma-separated seeds")
+    cal.add_argument("--width", type=_pos_float, default=0.015, help="specimen width, m")
+    cal.add_argument("--height", type=_pos_float, default=0.03, help="specimen height, m")
+    cal.add_argument("--sigma3", type=_mpa_list, default="0,2,3", help="confining stresses, MPa")
+    cal.add_argument("--speed", type=_pos_float, default=0.025,
                      help="total platen speed, m/s (0.025: quasi-static, bench quasistatic)")
-    cal.add_argument("--braz-speed", type=float, default=0.05, help="Brazilian speed, m/s")
+    cal.add_argument("--braz-speed", type=_pos_float, default=0.05, help="Brazilian speed, m/s")
     cal.add_argument("--jaws", choices=("flat", "curved"), default="flat",
                      help="Brazilian platens: flat (the reference) or curved ISRM jaws")
     cal.add_argument("--clump-select", choices=("centre", "overlap"), default="centre",
@@ -271,7 +324,9 @@ def build_parser():
     cal.add_argument("--resume", action="store_true",
                      help="keep the specimens and tests a run into the same folder finished with "
                           "the same arguments (a changed --jaws reruns only the Brazilians)")
-    cal.add_argument("--jobs", type=int, default=2, help="runs side by side")
+    cal.add_argument("--force", action="store_true",
+                     help="replace the results of other settings in the output folder")
+    cal.add_argument("--jobs", type=_pos_int, default=2, help="runs side by side")
     cal.add_argument("-o", "--outdir", required=True, help="output folder")
     cal.add_argument("--json-name", default=None, help="summary name (calibration-<set>.json)")
     cal.set_defaults(func=_cmd_calibrate)
@@ -279,8 +334,8 @@ def build_parser():
     sw = sub.add_parser("sweep", help="parametric sweep(s) with ensembles of seeds (resumable)")
     sw.add_argument("spec", nargs="+", help="sweep file(s), YAML or JSON (see rockdem_tools.sweep)")
     sw.add_argument("-o", "--outdir", default="results/sweeps", help="output folder (results/sweeps)")
-    sw.add_argument("--jobs", type=int, default=2, help="runs side by side (2 = both cores)")
-    sw.add_argument("--seeds", type=int, help="override the seeds per point: 1..N")
+    sw.add_argument("--jobs", type=_pos_int, default=2, help="runs side by side (2 = both cores)")
+    sw.add_argument("--seeds", type=_pos_int, help="override the seeds per point: 1..N")
     sw.add_argument("--collect", help="merge the study summaries into this JSON "
                     "(e.g. doc/results/parametric.json)")
     sw.add_argument("-v", "--verbose", action="store_true", help="progress of each LAMMPS run")
@@ -299,9 +354,9 @@ def build_parser():
     d.add_argument("--outdir", default="results/demo",
                    help="output folder, relative to the repository root (default results/demo)")
     d.add_argument("--seed", type=int, help="random seed (packing and bond strengths)")
-    d.add_argument("--speed", type=float, help="grip speed, m/s each side")
-    d.add_argument("--size", type=float, help="plate width = height, m")
-    d.add_argument("--np", type=int, default=1, help="MPI ranks (default 1)")
+    d.add_argument("--speed", type=_pos_float, help="grip speed, m/s each side")
+    d.add_argument("--size", type=_pos_float, help="plate width = height, m")
+    d.add_argument("--np", type=_pos_int, default=1, help="MPI ranks (default 1)")
     d.add_argument("--var", nargs=2, action="append", metavar=("NAME", "VALUE"),
                    help="extra -var for the deck (repeatable), e.g. --var nmax 20000")
     d.add_argument("-q", "--quiet", action="store_true", help="no progress output")
@@ -309,7 +364,7 @@ def build_parser():
 
     c = sub.add_parser("cracks", help="summary of a fix rock/crack log")
     c.add_argument("file", help="crack log (fix rock/crack file)")
-    c.add_argument("--bins", type=int, default=6, help="orientation bins over [0,180)")
+    c.add_argument("--bins", type=_pos_int, default=6, help="orientation bins over [0,180)")
     c.add_argument("--json", action="store_true", help="print the summary as JSON")
     c.set_defaults(func=_cmd_cracks)
 
@@ -323,12 +378,12 @@ def build_parser():
     dv = sub.add_parser("derive", help="derived values of one lab test's time series")
     dv.add_argument("kind", choices=("compression", "brazilian"))
     dv.add_argument("file", help="time-series file of the deck (timeseries.txt)")
-    dv.add_argument("--diameter", type=float, help="Brazilian disk diameter (m)")
-    dv.add_argument("--thickness", type=float, default=1.0, help="thickness (m), default 1")
+    dv.add_argument("--diameter", type=_pos_float, help="Brazilian disk diameter (m)")
+    dv.add_argument("--thickness", type=_pos_float, default=1.0, help="thickness (m), default 1")
     dv.add_argument("--log", help="LAMMPS log with RESULT lines (diameter_m for Brazilian)")
     dv.add_argument("--method", choices=("tangent", "secant"), default="tangent",
                     help="E and nu at 50 %% of peak (default tangent)")
-    dv.add_argument("--frac", type=float, default=0.7, help="post-peak fraction (0.7)")
+    dv.add_argument("--frac", type=_fraction, default=0.7, help="post-peak fraction (0.7)")
     dv.add_argument("--split-frac", type=float, default=None,
                     help="Brazilian: a split drops the force below this x the peak (default the "
                          "log's RESULT split_frac, else 0.3)")
@@ -351,25 +406,25 @@ def build_parser():
     bm.add_argument("-o", "--outdir", default=None, help="report folder (default: dir)")
     bm.add_argument("--run", action="store_true", help="run the beam deck into dir first")
     bm.add_argument("--set", default="sulfaset-clumped", help="parameter set (with --run)")
-    bm.add_argument("--L", type=float, default=0.1, help="beam length, m (0.1)")
-    bm.add_argument("--h", type=float, default=0.022, help="beam height, m (0.022)")
+    bm.add_argument("--L", type=_pos_float, default=0.1, help="beam length, m (0.1)")
+    bm.add_argument("--h", type=_pos_float, default=0.022, help="beam height, m (0.022)")
     bm.add_argument("--seed", type=int, default=1, help="genesis and bond seed (1)")
-    bm.add_argument("--dsig", type=float, default=5e3, help="load step, Pa per 100 steps (5e3)")
-    bm.add_argument("--np", type=int, default=1, help="MPI ranks (1)")
+    bm.add_argument("--dsig", type=_pos_float, default=5e3, help="load step, Pa per 100 steps (5e3)")
+    bm.add_argument("--np", type=_pos_int, default=1, help="MPI ranks (1)")
     bm.add_argument("--spec", default=None, help="genesis folder to reuse (default: make one)")
     bm.set_defaults(func=_cmd_beam)
 
     ds = sub.add_parser("directshear", help="direct shear box series: genesis, one run per "
                         "normal stress, envelope, crack stages, report")
     ds.add_argument("--set", default="sulfaset-clumped", help="parameter set")
-    ds.add_argument("--width", type=float, default=0.0508, help="specimen width W, m (0.0508)")
+    ds.add_argument("--width", type=_pos_float, default=0.0508, help="specimen width W, m (0.0508)")
     ds.add_argument("--seed", type=int, default=1, help="seed (1)")
     ds.add_argument("--sigmas", default="0.001,0.1,0.5,1.0,1.5,1.85,2.1",
                     help="normal stresses, MPa (lab-tests.md section 3)")
-    ds.add_argument("--speed", type=float, default=0.1, help="final lower-box speed, m/s")
+    ds.add_argument("--speed", type=_pos_float, default=0.1, help="final lower-box speed, m/s")
     ds.add_argument("--ramp", type=int, default=1000, help="velocity ramp, steps (1000)")
-    ds.add_argument("--platen", type=float, default=5e-3, help="platen thickness, m (0.005)")
-    ds.add_argument("--gap", type=float, default=None, help="box gap, m (7 mm x W / 50.8 mm)")
+    ds.add_argument("--platen", type=_pos_float, default=5e-3, help="platen thickness, m (0.005)")
+    ds.add_argument("--gap", type=_pos_float, default=None, help="box gap, m (7 mm x W / 50.8 mm)")
     ds.add_argument("--pl-mass", type=float, default=None,
                     help="factor on the platen's mass (default: the deck's sigma_n / 10 MPa "
                          "within [1e-4, 1]; 1: rock density, as the reference)")
@@ -377,8 +432,8 @@ def build_parser():
                     help="shear per chunk of checks and normal-stress means, um (default "
                          "6.22: the deck's 500 steps at 0.1 m/s without a light platen; 0: "
                          "500 steps)")
-    ds.add_argument("--jobs", type=int, default=2, help="runs side by side (2)")
-    ds.add_argument("--np", type=int, default=1, help="MPI ranks per run (1)")
+    ds.add_argument("--jobs", type=_pos_int, default=2, help="runs side by side (2)")
+    ds.add_argument("--np", type=_pos_int, default=1, help="MPI ranks per run (1)")
     ds.add_argument("--analyse-only", action="store_true",
                     help="analyse the runs listed in OUTDIR/series.json again")
     ds.add_argument("--json-name", default="direct-shear.json", help="summary file name")
@@ -393,6 +448,11 @@ def main(argv=None):
         return args.func(args)
     except ToolError as e:
         print(f"rockdem_tools: error: {e}", file=sys.stderr)
+        return 1
+    except OSError as e:
+        # a file that is missing, unreadable or unwritable: its name, not a traceback
+        what = f"'{e.filename}'" if e.filename else ""
+        print(f"rockdem_tools: error: {what} {e.strerror or e}".strip(), file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print("rockdem_tools: interrupted", file=sys.stderr)

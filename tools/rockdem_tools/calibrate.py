@@ -2,24 +2,66 @@
 biaxial and Brazilian tests on it (inputs/compression.lmp, inputs/brazilian.lmp), derive the
 properties, fit the envelope and write the report (report.write_report)."""
 import json
+import shutil
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from . import report, runner
+from . import ToolError, report, runner
 
 ROOT = runner.ROOT
 
 
+SETTINGS = "calibration-settings.json"
+
+
+def _guard_folder(out, settings, force):
+    """A folder holds one calibration: another call with the same settings resumes in it; one
+    with other settings is refused (its report would replace the old one and the old seeds'
+    folders would stay beside it), unless force, which removes the old results first."""
+    f = out / SETTINGS
+    old = None
+    if f.exists():
+        try:
+            old = json.loads(f.read_text())
+        except ValueError:
+            old = {"unreadable": str(f)}
+    elif any(out.glob("seed*/")) or (out / "report.md").exists():
+        old = {"unknown": "results without a settings record"}
+    if old is not None and old != settings:
+        if not force:
+            if "unknown" in old or "unreadable" in old:
+                what = old.get("unknown") or f"{old['unreadable']} cannot be read"
+            else:
+                what = "; ".join(f"{k} {old.get(k)!r} -> {settings.get(k)!r}" for k in settings
+                                 if old.get(k) != settings.get(k))
+            raise ToolError(f"calibrate: {out} holds the results of other settings ({what}); "
+                            "choose another folder, or --force to replace them")
+        print(f"calibrate: replacing the results of other settings in {out}", flush=True)
+        for d in out.glob("seed*"):
+            if d.is_dir():
+                shutil.rmtree(d)
+        for name in ("report.md", SETTINGS):
+            (out / name).unlink(missing_ok=True)
+    f.write_text(json.dumps(settings, indent=1) + "\n")
+
+
 def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.025,
               braz_speed=0.05, jobs=2, json_name=None, title=None, command=None, resume=False,
-              jaws="flat", clump_select="centre", stamping=None):
+              jaws="flat", clump_select="centre", stamping=None, force=False):
     """Run the ensemble and write <out>/report.md and the summary JSON; returns the summary.
     resume=True keeps what a killed call with the same arguments had finished and resumes its
-    tests from their checkpoints (runner.run_specimen_tests); False starts afresh."""
+    tests from their checkpoints (runner.run_specimen_tests); False starts afresh. A folder
+    that holds another calibration is refused unless force (which removes it first)."""
     runner.read_parameters(pset)    # fails early with a clear message for an unknown set
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    settings = json.loads(json.dumps({
+        "set": pset, "seeds": list(seeds), "width_m": width, "height_m": height,
+        "sigma3_Pa": list(sigma3s), "speed_m_s": speed, "braz_speed_m_s": braz_speed,
+        "jaws": jaws, "stamping": runner.stamping_vars(clump_select, **(stamping or {})),
+        "json_name": json_name}))
+    _guard_folder(out, settings, force)
     t0 = time.time()
     seeds = list(seeds)
     # seeds in parallel when there are several, else the tests of one seed in parallel
@@ -67,7 +109,8 @@ def demo(out=None, pset="sulfaset-clumped", width=0.015, height=0.03, seed=1, jo
     bench/results/demo.json with the time it took."""
     out = Path(out) if out else ROOT / "results" / "demo"
     t0 = time.time()
-    summary, wall = calibrate(pset, [seed], width, height, out, jobs=jobs,
+    # the demo's folder is its own: a demo with other options replaces the last one (said)
+    summary, wall = calibrate(pset, [seed], width, height, out, jobs=jobs, force=True,
                               json_name="summary.json",
                               title="ROCKDEM calibration demo: sulfaset-clumped",
                               command="tools/rockdem demo")

@@ -310,14 +310,28 @@ def write(par_path, ldb_path, out_md, sweep_seconds=None, notes=None):
     par_path = Path(par_path)
     if not par_path.exists():
         raise ToolError(f"'{par_path}' not found (run tools/rockdem sweep ... --collect it)")
-    par = json.loads(par_path.read_text())
-    ldb = json.loads(Path(ldb_path).read_text()) if ldb_path and Path(ldb_path).exists() else None
+    par = _read_json(par_path, "a parametric summary")
+    if not isinstance(par, dict) or not isinstance(par.get("studies"), dict) or \
+            not par["studies"]:
+        raise ToolError(f"'{par_path}' holds no studies (expected {{\"studies\": {{...}}}}, as "
+                        "tools/rockdem sweep --collect writes)")
+    if ldb_path and not Path(ldb_path).exists():
+        raise ToolError(f"'{ldb_path}' not found (the ldb calibration summary)")
+    ldb = _read_json(ldb_path, "a calibration summary") if ldb_path else None
     fs = evaluate(par, ldb)
     text = markdown(par, fs, sweep_seconds)
     if notes:
         text += "\n" + Path(notes).read_text()
+    Path(out_md).parent.mkdir(parents=True, exist_ok=True)
     Path(out_md).write_text(text)
     return fs
+
+
+def _read_json(path, what):
+    try:
+        return json.loads(Path(path).read_text())
+    except ValueError as e:
+        raise ToolError(f"'{path}' is not {what} (not valid JSON: {e})") from None
 
 
 def _finite(x):

@@ -31,6 +31,7 @@ def plot_crack_map(cracks, snapshot, path, title=None, scale=1e3, unit="mm"):
     """Disks of a dump snapshot as light circles, cracks as segments coloured by mode."""
     atoms = snapshot.atoms
     fig, ax = plt.subplots(figsize=(7.5, 7.5), dpi=130)
+    pts = [crack_segments(cracks).reshape(-1, 2) * scale] if len(cracks) else []
     if len(atoms):
         xy = np.column_stack([atoms["x"], atoms["y"]]) * scale
         d = 2.0 * atoms["radius"] * scale if "radius" in atoms.dtype.names else \
@@ -39,9 +40,13 @@ def plot_crack_map(cracks, snapshot, path, title=None, scale=1e3, unit="mm"):
                                             offset_transform=ax.transData,
                                             facecolors="#e4e4e4", edgecolors="#b0b0b0",
                                             linewidths=0.3))
-        pad = 0.03 * max(np.ptp(xy[:, 0]), np.ptp(xy[:, 1]), 1e-12)
-        ax.set_xlim(xy[:, 0].min() - pad, xy[:, 0].max() + pad)
-        ax.set_ylim(xy[:, 1].min() - pad, xy[:, 1].max() + pad)
+        pts.append(xy)
+    if pts:
+        # the disks and every crack (a crack of a disk that has left the dump is drawn too)
+        allp = np.vstack(pts)
+        pad = 0.03 * max(np.ptp(allp[:, 0]), np.ptp(allp[:, 1]), 1e-12)
+        ax.set_xlim(allp[:, 0].min() - pad, allp[:, 0].max() + pad)
+        ax.set_ylim(allp[:, 1].min() - pad, allp[:, 1].max() + pad)
     handles = []
     counts = ck.counts_by_mode(cracks)
     for mode, color in MODE_COLORS.items():

@@ -10,6 +10,7 @@ run_specimen_tests(resume=True) also keeps what a killed call had finished: the 
 (genesis.json) and each finished test (result.json), when their arguments are the same.
 
 The environment comes from `tools/rockdem env` (ROCKDEM_LMP, LAMMPS_PLUGIN_PATH, ...)."""
+
 import hashlib
 import json
 import os
@@ -19,12 +20,14 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from . import ToolError
+
 ROOT = Path(__file__).resolve().parents[2]
 INPUTS = ROOT / "inputs"
 PARAMS = INPUTS / "params"
 
 
-class RunError(RuntimeError):
+class RunError(ToolError, RuntimeError):
     pass
 
 
@@ -133,13 +136,30 @@ def stamping_vars(clump_select="centre", clump_order="random", clump_retake=Fals
     return {k: x for k, x in v.items() if x != STAMPING_DEFAULTS[k]}
 
 
+def deck_files(deck):
+    """The deck and every inputs/*.lmp it includes, directly or not (sorted names)."""
+    seen, todo = set(), [deck]
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        text = (INPUTS / name).read_text()
+        todo += [m for m in re.findall(r"inputs/([A-Za-z0-9_]+\.lmp)", text) if m not in seen]
+    return sorted(seen)
+
+
+def deck_hash(deck):
+    """A hash of a deck and what it includes: a result made by other decks is not reused."""
+    h = hashlib.sha256()
+    for name in deck_files(deck):
+        h.update(name.encode() + b"\0" + (INPUTS / name).read_bytes())
+    return h.hexdigest()[:16]
+
+
 def genesis_decks_hash():
     """A hash of the genesis decks: a specimen made by other decks is not reused."""
-    h = hashlib.sha256()
-    for name in ("genesis.lmp", "genesis_servo.lmp", "genesis_clumps.lmp",
-                 "genesis_checkpoint.lmp"):
-        h.update((INPUTS / name).read_bytes())
-    return h.hexdigest()[:16]
+    return deck_hash("genesis.lmp")
 
 
 def genesis(pset, width, height, seed, out, checkpoint=None, clump_select="centre",
@@ -229,7 +249,8 @@ def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), 
     def one(job):
         kind, s3, d = job
         key = {"genesis": gkey, "kind": kind, "sigma3": s3,
-               "speed": speed if kind == "compression" else braz_speed, "checkpoint": checkpoint}
+               "speed": speed if kind == "compression" else braz_speed, "checkpoint": checkpoint,
+               "decks": deck_hash(f"{kind}.lmp")}
         if kind == "brazilian" and jaws != "flat":
             key["jaws"] = jaws    # flat keeps the key of the runs made before jaws existed
         r = _reuse(d / "result.json", key) if resume else None

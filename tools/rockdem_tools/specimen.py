@@ -8,9 +8,11 @@ from pathlib import Path
 
 import numpy as np
 
+from . import ToolError
 
 
-class SpecimenError(ValueError):
+
+class SpecimenError(ToolError, ValueError):
     pass
 
 

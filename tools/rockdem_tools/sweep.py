@@ -51,10 +51,17 @@ def load_spec(path):
         raise ToolError(f"sweep file '{path}' not found")
     text = path.read_text()
     if path.suffix == ".json":
-        spec = json.loads(text)
+        try:
+            spec = json.loads(text)
+        except ValueError as e:
+            raise ToolError(f"sweep file '{path}' is not valid JSON: {e}") from None
     else:
         import yaml
-        spec = yaml.safe_load(text)
+        try:
+            spec = yaml.safe_load(text)
+        except yaml.YAMLError as e:
+            raise ToolError(f"sweep file '{path}' is not valid YAML: "
+                            f"{' '.join(str(e).split())}") from None
     if not isinstance(spec, dict):
         raise ToolError(f"sweep file '{path}': expected a mapping of keys, got {type(spec).__name__}")
     return check_spec(spec, str(path))
@@ -165,23 +172,40 @@ def _lock(path):
         return _locks.setdefault(str(path), threading.Lock())
 
 
+def point_key(spec, value, seed):
+    """Everything that shapes one (value, seed) run: the settings, the parameter set's values
+    and the decks (with what they include). A finished run is reused only under the same key."""
+    common = _fill(spec["vars"], value)
+    key = {"base": spec["base"], "value": value, "seed": seed,
+           "genesis_vars": dict(common, **_fill(spec["genesis_vars"], value)),
+           "test_vars": dict(common, **_fill(spec["test_vars"], value)),
+           "W": spec["width_mm"] * 1e-3, "H": spec["height_mm"] * 1e-3,
+           "speed": spec["speed_m_s"], "braz_speed": spec["braz_speed_m_s"],
+           "tests": spec["_tests"], "params": runner.read_parameters(spec["base"]),
+           "decks": {d: runner.deck_hash(d) for d in
+                     ("genesis.lmp", "compression.lmp", "brazilian.lmp")}}
+    return json.loads(json.dumps(key))
+
+
+def _current(path, key):
+    """The record at path if it was made under key, else None (a stale run is redone)."""
+    rec = _done(path)
+    return rec if rec and rec.get("key") == key else None
+
+
 def run_point(spec, value, seed, out, quiet=True, log=say, specimen_root=None):
     """One (value, seed) run: genesis, then the tests; each step skipped when its marker says
     it finished with the same settings. Returns the per-run record (also in run.json)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    common = _fill(spec["vars"], value)
-    gvars = dict(common, **_fill(spec["genesis_vars"], value))
-    tvars = dict(common, **_fill(spec["test_vars"], value))
-    W, H = spec["width_mm"] * 1e-3, spec["height_mm"] * 1e-3
+    key = point_key(spec, value, seed)
+    gvars, tvars, W, H = key["genesis_vars"], key["test_vars"], key["W"], key["H"]
     final = out / "run.json"
-    key = {"base": spec["base"], "value": value, "seed": seed, "genesis_vars": gvars,
-           "test_vars": tvars, "W": W, "H": H, "speed": spec["speed_m_s"],
-           "braz_speed": spec["braz_speed_m_s"], "tests": spec["_tests"]}
-    prev = _done(final)
-    if prev and prev.get("key") == json.loads(json.dumps(key)):
+    prev = _current(final, key)
+    if prev:
         return _refreshed(final, prev)
-    gkey = {k: key[k] for k in ("base", "seed", "genesis_vars", "W", "H")}
+    gkey = {k: key[k] for k in ("base", "seed", "genesis_vars", "W", "H", "params")}
+    gkey["decks"] = key["decks"]["genesis.lmp"]
     # specimens are shared by every point (of any study) with the same genesis settings:
     # <sweep out>/specimens/<hash of the settings>/seed<k>
     h = hashlib.sha1(json.dumps(dict(gkey, seed=None), sort_keys=True).encode()).hexdigest()[:10]
@@ -201,7 +225,9 @@ def run_point(spec, value, seed, out, quiet=True, log=say, specimen_root=None):
         name = kind if kind != "biaxial" else f"biaxial-{s3 / 1e6:g}MPa"
         d = out / name
         tkey = dict(gkey, kind=kind, sigma3=s3, test_vars=tvars,
-                    speed=spec["speed_m_s"] if kind != "brazilian" else spec["braz_speed_m_s"])
+                    speed=spec["speed_m_s"] if kind != "brazilian" else spec["braz_speed_m_s"],
+                    test_decks=key["decks"]["brazilian.lmp" if kind == "brazilian"
+                                            else "compression.lmp"])
         t = _done(d / "test.done")
         if not (t and t.get("key") == json.loads(json.dumps(tkey))):
             d.mkdir(parents=True, exist_ok=True)
@@ -368,9 +394,14 @@ def run_sweeps(specs, out, jobs=2, quiet=True, collect=None, log=say):
                 log(f"sweep: FAILED {errors[-1]}")
     studies = {}
     for s in specs:
-        recs = [_refreshed(out / s["study"] / value_label(v) / f"seed{k}" / "run.json")
-                for v in s["values"] for k in s["seeds"]]
-        recs = [r for r in recs if r]
+        # only runs made under the current key: a stale record is not summarised
+        recs = []
+        for v in s["values"]:
+            for k in s["seeds"]:
+                path = out / s["study"] / value_label(v) / f"seed{k}" / "run.json"
+                rec = _current(path, point_key(s, v, k))
+                if rec:
+                    recs.append(_refreshed(path, rec))
         entry = summarize(s, recs)
         entry["runs_finished"] = len(recs)
         studies[s["study"]] = entry
@@ -400,8 +431,8 @@ def _refreshed(path, rec=None):
 
 def _finished(w, out):
     s, v, k = w
-    r = _done(out / s["study"] / value_label(v) / f"seed{k}" / "run.json")
-    return bool(r)
+    path = out / s["study"] / value_label(v) / f"seed{k}" / "run.json"
+    return _current(path, point_key(s, v, k)) is not None
 
 
 def fmt_table(studies):
