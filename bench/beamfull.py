@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""bench beamfull: the axially compressed beam at the laboratory size (issue 9 item 2): a
+"""bench beamfull: the axially compressed beam at the laboratory size: a
 406.4 x 88.9 mm sulfaset-clumped beam (Rmin 0.25 mm, about 10^5 disks; the reference had to
 scale its beam down fourfold) made by genesis and loaded to failure with inputs/beam.lmp
 (every length of the set-up scales with L and h, the load step stays 5 kPa per 100 steps).

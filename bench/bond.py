@@ -45,8 +45,8 @@ KRATIO = 2.5         # kn/ks of bonds and contacts
 MU = 0.5             # contact friction
 LAMBDA = 1.0         # bond radius multiplier (the ours deck uses 1.0)
 STRENGTH = 1e20      # bond strengths (Pa for ours, N and N m for upstream): nothing breaks
-RATIO_MIN = 4.0      # speed over upstream on 1 rank (issue 9)
-EFFICIENCY_MIN = 0.9  # 2-rank parallel efficiency (issue 9, at 10^5 disks)
+RATIO_MIN = 4.0      # speed over upstream on 1 rank
+EFFICIENCY_MIN = 0.9  # 2-rank parallel efficiency (at 10^5 disks)
 V_RMS = 1e-3         # rms of each initial velocity component (m/s)
 VSEED = 48271
 DT_FACTOR = 0.2      # timestep = DT_FACTOR x critical step
@@ -299,7 +299,7 @@ def main():
             "ours_efficiency": o2["atom_steps_per_s"] / (2 * o1["atom_steps_per_s"]),
             "upstream_efficiency": u2["atom_steps_per_s"] / (2 * u1["atom_steps_per_s"]),
         },
-        # issue 9 raised the foundation's 3 and 85 % to these
+        # the thresholds the package is held to (4 x, 90 %)
         "targets": {"ratio_min": RATIO_MIN, "efficiency_min": EFFICIENCY_MIN},
         "bonds_intact": all(r["bonds_final"] == r["bonds_initial"] for r in runs.values()),
         "checks_passed": not problems,

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """bench pareto: run time against error for the time-step safety factor and the local damping
-coefficient (issue 9 item 1), on a small sulfaset-clumped specimen. Writes
+coefficient, on a small sulfaset-clumped specimen. Writes
 bench/results/pareto-dt_safety.json and pareto-damping.json ({"parameter", "values", "wall_s",
 "error", "default"} + extras) and a PNG next to each.
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""bench scale: a 2D bonded specimen of 10^6 disks (issue 9 item 2), built and run intact on 1
+"""bench scale: a 2D bonded specimen of 10^6 disks, built and run intact on 1
 and 2 MPI ranks; memory per disk including its bonds; atom-steps/s. Writes
 bench/results/scale.json.
 

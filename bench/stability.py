@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""bench stability: numerical stability stress tests (issue 9 item 4). Writes
+"""bench stability: numerical stability stress tests. Writes
 bench/results/stability.json.
 
 Cases (each a small deck built here; tests/integration/test_stability.py runs short versions):

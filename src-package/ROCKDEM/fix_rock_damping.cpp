@@ -3,7 +3,7 @@
    Per degree of freedom F <- F - alpha |F| sign(v), sign(0) = 0, and the same for the
    torque with omega. Unlike upstream fix damping/cundall, a disk at rest is not damped,
    and a second run or a restarted run continues exactly (setup reuses the last signs).
-   With energy yes the scalar is the energy dissipated so far (issue 9 energy balance): the
+   With energy yes the scalar is the energy dissipated so far (the energy balance of bench/stability.py): the
    damping force of each step, kept from post_force, times the full-step velocity at the end
    of the step (the pairing for which velocity Verlet's work sums are exact).
 ------------------------------------------------------------------------- */

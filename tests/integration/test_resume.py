@@ -1,4 +1,4 @@
-"""Checkpoint and resume (issue 9 item 5): a compression or Brazilian test killed with SIGKILL
+"""Checkpoint and resume: a compression or Brazilian test killed with SIGKILL
 part way, after at least one checkpoint, and started again with the same command resumes from
 its last checkpoint and ends exactly as an uninterrupted run of the same command on as many
 ranks: the same crack log, time series, final particle dump and RESULT lines, byte for byte.

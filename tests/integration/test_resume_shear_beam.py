@@ -1,4 +1,4 @@
-"""Checkpoint and resume of the direct shear and beam decks (issue 9 item 5), as
+"""Checkpoint and resume of the direct shear and beam decks, as
 test_resume.py does for compression and Brazilian: the run is killed with SIGKILL after its
 first checkpoint, started again with the same command, and must end exactly as an
 uninterrupted run of that command on as many ranks (every output file byte for byte, the same

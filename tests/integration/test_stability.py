@@ -1,4 +1,4 @@
-"""Numerical stability stress tests (issue 9 item 4), short versions of bench/stability.py:
+"""Numerical stability stress tests, short versions of bench/stability.py:
 the time step at 0.9 x critical stays bounded and 1.1 x is warned about at the setup, before
 any step (and 2 x, which does diverge, is warned about before it does); an extreme stiffness
 contrast stays bounded at the recommended step; one-disk and large rigid clumps mixed run

@@ -5,7 +5,7 @@ interface layer) and runs inputs/directshear.lmp on it for each normal stress; `
 reads one run's outputs (timeseries.txt, cracks.txt, RESULT lines, dumps) and derives the
 peak, dilation, crack counts and orientations per stage, and the centre circle's stresses;
 `analyse_series` fits the peak envelope tau = c + sigma_n tan(phi) and writes the Markdown
-report, the JSON summary (the results contract of issue 7) and the PNGs.
+report, the JSON summary (its keys are a results contract) and the PNGs.
 
 Stages (cumulative crack states, as the reference's saves during ds_runshear): with the shear
 stress series of the shear phase, A ends where it first reaches `pre` x peak, B at the peak,

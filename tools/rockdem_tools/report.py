@@ -1,6 +1,6 @@
 """Calibration report of a set of lab tests: derived values per test and per seed, ensemble
 mean +- sd next to the laboratory and reference-model values (targets.md), envelope fits,
-plots (PNG), a Markdown report and a summary JSON (the Results contract of issue 6).
+plots (PNG), a Markdown report and a summary JSON (its keys are a results contract: keep them).
 
 A test record is a dict:
     {"kind": "compression" | "brazilian", "seed": int, "sigma3_MPa": float (compression,
@@ -36,7 +36,7 @@ TARGETS = {
                 "c_MPa": 2.95, "phi_deg": 35.1, "m_b": 5.07},
         "reference": {"sigma_c_MPa": 12.27, "sigma_t_MPa": 2.24, "E_GPa": 2.51, "c_MPa": 2.9,
                       "phi_deg": 36.1, "m_b": 5.48},
-        # issue 6 acceptance: ensemble mean against the reference model
+        # acceptance: the ensemble mean against the reference model
         "acceptance": {"sigma_c_MPa": ("rel", 0.10, "reference"),
                        "sigma_t_MPa": ("rel", 0.15, "reference"),
                        "E_GPa": ("rel", 0.10, "reference"),
@@ -44,7 +44,7 @@ TARGETS = {
                        "phi_deg": ("abs", 3.0, "reference")},
         "notes": "lab nu 0.31 is an estimate; lab triaxial data at sigma3 = 0, 2, 3 MPa",
     },
-    # sulfaset-clumped recalibrated to the laboratory values (issue 6, second half)
+    # sulfaset-clumped recalibrated to the laboratory values (the laboratory targets)
     "sulfaset-recal": {
         "lab": {"sigma_c_MPa": 11.6, "sigma_c_MPa_sd": 1.0, "sigma_t_MPa": 2.6,
                 "sigma_t_MPa_sd": 0.3, "E_GPa": 2.5, "E_GPa_sd": 0.5, "nu": 0.31,

@@ -1,4 +1,4 @@
-"""Specimen report (issue 3): counts, porosity, coordination, clump sizes from the data file
+"""Specimen report: counts, porosity, coordination, clump sizes from the data file
 written by inputs/genesis.lmp and the GENESIS lines of its log; a PNG of the disks coloured by
 clump with the bonds drawn. Pure functions on arrays + one plotting function."""
 import json
