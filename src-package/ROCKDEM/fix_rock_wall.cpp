@@ -404,11 +404,13 @@ void FixRockWall::compute_contacts(bool apply, RockForceVisitor *vis)
   }
 
   ROCKDEM::WallTouch touch[MAXC];
+  const ROCKDEM::WallBox box = ROCKDEM::wall_box(xv.data(), yv.data(), xv.size());
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const int nt =
-        ROCKDEM::polyline_touches(xv.data(), yv.data(), nvert, x[i][0], x[i][1], radius[i],
-                                  touch, MAXC);
+    const int nt = box.apart(x[i][0], x[i][1], radius[i])
+        ? 0
+        : ROCKDEM::polyline_touches(xv.data(), yv.data(), nvert, x[i][0], x[i][1], radius[i], touch,
+                                    MAXC);
     double *feat = slot_feature[i];
     double *fsl = slot_fs[i];
     if (apply) ncontact_atom[i] = nt;
@@ -491,8 +493,10 @@ template <class F> void FixRockWall::for_each_touch(F &&f)
   const int *type = atom->type;
   const int *mask = atom->mask;
   ROCKDEM::WallTouch touch[MAXC];
+  const ROCKDEM::WallBox box = ROCKDEM::wall_box(xv.data(), yv.data(), xv.size());
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    if (box.apart(x[i][0], x[i][1], radius[i])) continue;
     const int nt = ROCKDEM::polyline_touches(xv.data(), yv.data(), xv.size(), x[i][0], x[i][1],
                                              radius[i], touch, MAXC);
     for (int m = 0; m < nt; m++) f(i, law[type[i]], touch[m]);

@@ -130,3 +130,32 @@ TEST(WallTouch, RealCornerKeepsTwoContacts)
   WallTouch t[4];
   EXPECT_EQ(polyline_touches(X, Y, 3, 1.0, 0.15, 0.2, t, 4), 2);
 }
+
+// the box cull never drops a touching disk: random disks around random polylines
+TEST(WallBox, CullKeepsEveryTouch)
+{
+  unsigned long long st = 12345;
+  auto rnd = [&]() {
+    st = st * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double) (st >> 11) / 9007199254740992.0;
+  };
+  int culled = 0, touching = 0;
+  for (int trial = 0; trial < 200; trial++) {
+    double xv[5], yv[5];
+    const int n = 2 + trial % 4;
+    for (int k = 0; k < n; k++) xv[k] = 4 * rnd() - 2, yv[k] = 4 * rnd() - 2;
+    const WallBox b = wall_box(xv, yv, n);
+    for (int d = 0; d < 200; d++) {
+      const double x = 8 * rnd() - 4, y = 8 * rnd() - 4, r = 0.05 + rnd();
+      WallTouch t[4];
+      const int nt = polyline_touches(xv, yv, n, x, y, r, t, 4);
+      if (nt > 0) touching++;
+      if (b.apart(x, y, r)) {
+        culled++;
+        EXPECT_EQ(nt, 0) << "trial " << trial << " disk " << d;
+      }
+    }
+  }
+  EXPECT_GT(culled, 10000);
+  EXPECT_GT(touching, 1000);
+}

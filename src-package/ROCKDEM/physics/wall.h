@@ -26,6 +26,29 @@ inline bool features_adjacent(int a, int b)
   return d <= 1 || (d == 2 && (a & 1) && (b & 1));
 }
 
+// Bounding box of a polyline's vertices. A disk whose centre lies farther than its radius
+// outside the box touches no segment (a touch needs distance < r), so the exact test can be
+// skipped for it.
+struct WallBox {
+  double xlo, xhi, ylo, yhi;
+  bool apart(double x, double y, double r) const
+  {
+    return x - r > xhi || x + r < xlo || y - r > yhi || y + r < ylo;
+  }
+};
+
+inline WallBox wall_box(const double *xv, const double *yv, int n)
+{
+  WallBox b{xv[0], xv[0], yv[0], yv[0]};
+  for (int k = 1; k < n; k++) {
+    b.xlo = xv[k] < b.xlo ? xv[k] : b.xlo;
+    b.xhi = xv[k] > b.xhi ? xv[k] : b.xhi;
+    b.ylo = yv[k] < b.ylo ? yv[k] : b.ylo;
+    b.yhi = yv[k] > b.yhi ? yv[k] : b.yhi;
+  }
+  return b;
+}
+
 // All contacts of a disk (centre px, py, radius r) with the polyline, at most maxout.
 // Each segment is touched at its closest point to the centre: in its interior, or at an end
 // vertex. Rules at a vertex shared by segments A and B:
