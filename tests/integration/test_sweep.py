@@ -250,3 +250,25 @@ def test_findings_page_verdicts(tmp_path):
     assert "| 8 |" in text and "60 min" in text
     with pytest.raises(ToolError):
         findings.write(tmp_path / "missing.json", None, md)
+
+
+def test_sweep_paths_are_the_callers(tmp_path):
+    """Run from another directory with relative paths: the sweep file is read and every output
+    (the Python side's and LAMMPS's) is written under the caller's directory, none in the
+    repository."""
+    (tmp_path / "one.yaml").write_text(TINY.replace("values: [0.0, 0.5]", "values: [0.5]")
+                                       .replace("seeds: 2", "seeds: 1"))
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "tools"))
+    before = set(p.name for p in ROOT.iterdir())
+    r = subprocess.run([sys.executable, "-m", "rockdem_tools", "sweep", "one.yaml", "-o", "rel/out"],
+                       cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    runs = list((tmp_path / "rel" / "out").glob("tiny/*/seed1/run.json"))
+    assert len(runs) == 1
+    rec = json.loads(runs[0].read_text())
+    for t in rec["tests"].values():
+        d = Path(t["dir"])
+        assert d.is_absolute() or (tmp_path / d).is_dir()
+        assert ((tmp_path / d) / "log.lammps").exists() and ((tmp_path / d) / "timeseries.txt").exists()
+    assert set(p.name for p in ROOT.iterdir()) == before, "nothing new in the repository"
+    assert not (ROOT / "rel").exists()

@@ -71,7 +71,9 @@ def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=
         while log.with_name(f"{log.name}.{k}").exists():
             k += 1
         log.rename(log.with_name(f"{log.name}.{k}"))
-    cmd = [lmp_binary(), "-in", str(INPUTS / deck), "-log", str(workdir / log_name)]
+    # LAMMPS runs in the caller's directory, so that a relative path means the same to the
+    # deck as to the Python side (the decks include each other through ${root}); no log.cite
+    cmd = [lmp_binary(), "-nocite", "-in", str(INPUTS / deck), "-log", str(workdir / log_name)]
     for k, v in variables.items():
         cmd += ["-var", k, str(v)]
     if np_ranks > 1:
@@ -82,7 +84,7 @@ def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=
     t0 = time.time()
     last = t0
     results, tail = {}, []
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True, env=env)
     for line in proc.stdout:
         tail.append(line)
