@@ -508,3 +508,18 @@ def test_rose_counts_every_crack_twice(tmp_path, crackfile, captured):
     assert heights == pytest.approx(2 * len(cr))
     assert "6 cracks" in ax.get_title() and "30 deg bins" in ax.get_title()
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["tension", "shear"]
+
+
+def test_front_door_runs_the_tools(crackfile, tmp_path):
+    """tools/rockdem <tool> runs rockdem_tools with the interpreter it installed the libraries
+    for, in the caller's directory, whatever python3 comes first on PATH."""
+    fake = tmp_path / "bin"
+    fake.mkdir()
+    (fake / "python3").write_text("#!/bin/sh\necho 'not this python' >&2\nexit 3\n")
+    (fake / "python3").chmod(0o755)
+    env = dict(os.environ, PATH=f"{fake}:{os.environ['PATH']}")
+    r = subprocess.run([str(ROOT / "tools" / "rockdem"), "cracks", crackfile.name],
+                       cwd=crackfile.parent, env=env, capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "6 cracks (tension 4, shear 2)" in r.stdout
