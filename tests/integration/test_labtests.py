@@ -219,7 +219,8 @@ def test_compression_two_ranks_identical_before_the_first_crack(specimen, tests_
     the sign(v) of local damping turns a round-off difference into a finite one; where that
     difference enters was not found."""
     # maxsteps is a step number (the test starts at the step genesis ended): 30000 steps more
-    start = int(np.loadtxt(tests_done["ucs"][0] / "timeseries.txt", max_rows=1)[0])
+    start = int(report.load_test("compression", tests_done["ucs"][0] / "timeseries.txt",
+                                 log=tests_done["ucs"][0] / "log.lammps")["series"]["step"][0])
     t = {n: _ucs(specimen, tmp_path / f"r{n}", n, damping=0.0,
                  maxsteps=start + 30000)["series"] for n in (1, 2)}
     cracked = t[1]["cracks_total"] > 0
