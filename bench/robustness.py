@@ -282,9 +282,8 @@ def faults(tmp, kills=5, seed=7):
         {k: v for k, v in r_ref.items() if k not in timing}
     for f in ("cracks.txt", "timeseries.txt", "final.dump"):
         same = same and (out / f).read_bytes() == (ref / f).read_bytes()
-    resumed = (out / "log.lammps").read_text().count("resuming from the checkpoint")
     return {"faults_injected": injected, "resumes_identical": bool(same),
-            "resumes_logged_last_run": resumed, "uninterrupted_seconds": span,
+            "uninterrupted_seconds": span,
             "killed_logs_kept": len(list(out.glob("log.lammps.*")))}
 
 

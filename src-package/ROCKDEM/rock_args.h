@@ -22,6 +22,10 @@ namespace ROCKDEM_LMP {
 inline double numeric(const char *file, int line, const char *str, LAMMPS_NS::LAMMPS *lmp,
                       const char *style)
 {
+  // LAMMPS's own message for nan, inf or a word names neither the style nor the range
+  if (!str || !LAMMPS_NS::utils::is_double(str))
+    lmp->error->all(file, line, "{}: argument '{}' is not a number (valid: a finite number, "
+                    "magnitude <= {:g})", style, str ? str : "(missing)", ROCKDEM::ARG_MAX);
   const double v = LAMMPS_NS::utils::numeric(file, line, str, false, lmp);
   if (std::fabs(v) > ROCKDEM::ARG_MAX)
     lmp->error->all(file, line, "{}: argument '{}' is out of range (valid: magnitude <= {:g})",
