@@ -267,8 +267,14 @@ void FixRockTimestep::evaluate(bool report)
                    safety, safety * dt_crit, dt, dt / dt_crit);
   // past the critical step itself the central-difference scheme grows every mode faster than
   // the step: stop (or reduce, or warn) before the energy has grown (at setup, or on the check
-  // where the critical step fell below the timestep with every N)
-  if (dt > dt_crit) {
+  // where the critical step fell below the timestep with every N). A run of 0 steps takes no
+  // step: decks probe f_ts with one before they set the timestep from it
+  if (dt > dt_crit && update->nsteps == 0) {
+    if (comm->me == 0 && report)
+      utils::logmesg(lmp,
+                     "rock/timestep: timestep above the critical step in a run of 0 steps "
+                     "(no step is taken)\n");
+  } else if (dt > dt_crit) {
     if (action == ERROR)
       error->all(FLERR,
                  "Fix rock/timestep: timestep {:.6g} exceeds the critical step {:.6g} ({:.3f} x "

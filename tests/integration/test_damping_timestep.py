@@ -116,6 +116,17 @@ def test_timestep_above_critical_step_is_an_error(lmp):
     assert "exceeds the critical step" in res.error_message()
 
 
+def test_run_of_zero_steps_above_critical_is_no_error(lmp):
+    """Decks probe f_ts with `run 0` before they set the timestep from it (the direct-shear
+    deck after it has made its platen light): no step is taken, so a line, not an error; a
+    run of steps at the same timestep is still refused."""
+    res = lmp(two_disk_dt_deck(2.0).replace("run 10\n", "run 0\n"))
+    assert "timestep above the critical step in a run of 0 steps" in res.output
+    res = lmp(two_disk_dt_deck(2.0).replace("run 10\n", "run 0\nrun 1\n"), check=False)
+    assert res.returncode != 0
+    assert "exceeds the critical step" in res.error_message()
+
+
 def clump_dt_deck(gap, newton="on"):
     """A rigid two-disk clump (disks 1, 2 at x = 0, 2R) bonded by disk 2 to a free disk 3
     at 4R + gap; rock/timestep on the clump alone (ts) and on all disks (tsall)."""
