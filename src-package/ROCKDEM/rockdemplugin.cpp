@@ -13,6 +13,7 @@
 #include "fix_rock_damping.h"
 #include "fix_rock_loadratio.h"
 #include "fix_rock_norotate.h"
+#include "fix_rock_peak.h"
 #include "fix_rock_rigid.h"
 #include "fix_rock_timestep.h"
 #include "fix_rock_wall.h"
@@ -78,6 +79,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &make_fix<FixRockRigid>, true);
   add(reg, lmp, handle, "fix", "rock/norotate", "ROCKDEM rotation suppression",
       (void *) &make_fix<FixRockNoRotate>, true);
+  add(reg, lmp, handle, "fix", "rock/peak", "ROCKDEM peak of a sampled record",
+      (void *) &make_fix<FixRockPeak>, true);
   add(reg, lmp, handle, "command", "rock/clump", "ROCKDEM clumps and clusters by stamping",
       (void *) &make_command<RockClump>, false);
   add(reg, lmp, handle, "command", "rock/floaters", "ROCKDEM floater elimination by growth",

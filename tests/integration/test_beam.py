@@ -166,6 +166,18 @@ def test_small_beam_runs_to_its_stop_rule(run1):
     assert abs(k - round(k)) < 1e-6 and 0 < round(k) <= res["increments"]
 
 
+def test_one_answer(run1):
+    """The deck's peaks (fix rock/peak on the rows of beam.txt) are the tools', and the
+    series has each step once."""
+    out, res = run1
+    s = beam.analyse(str(out))[0]
+    ser = beam.load_run(str(out))[0]
+    assert len(set(ser["step"].tolist())) == ser["step"].size
+    for k in ("peak_notch_stress_MPa", "peak_notch_stress_meas_MPa", "peak_fv_N"):
+        assert float(f"{s[k]:.6g}") == res[k], f"deck {k} = {res[k]}, tools {s[k]}"
+    assert s["peak_step"] == res["peak_step"]
+
+
 def test_small_beam_on_two_ranks(run2):
     out, res = run2
     _check_run(out, res)

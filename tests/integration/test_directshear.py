@@ -183,6 +183,20 @@ def test_analysis_contract(run1, tmp_path):
     assert s["runs"][0]["peak_shear_MPa"] >= r["peak_shear_MPa"] - 1e-12
 
 
+def test_one_answer(run1):
+    """The deck's peak (fix rock/peak on the rows of the series) is the tools' peak, and the
+    series has each step once."""
+    d, r = run1
+    ser = rio.read_series(d / "timeseries.txt")
+    assert len(set(ser["step"].tolist())) == ser["step"].size
+    a = ds.analyse_run(d)[0]
+    for k in ("peak_shear_MPa", "shear_disp_at_peak_mm", "dilation_at_peak_mm"):
+        assert float(f"{a[k]:.6g}") == r[k], f"deck {k} = {r[k]}, tools {a[k]}"
+    shear = ser["step"] >= r["shear_start_step"]
+    kp = int(np.argmax(ser["shear_stress_MPa"][shear]))
+    assert int(ser["step"][shear][kp]) == r["peak_step"]
+
+
 def test_two_ranks(spec, run1, tmp_path):
     r2 = _run(spec, tmp_path, np_ranks=2)
     d, r1 = run1

@@ -1,6 +1,7 @@
 """The small laboratory-test examples (examples/labtests: uniaxial, biaxial at 2 MPa, Brazilian
 on a 7.5 x 15 mm sulfaset-clumped specimen) run to their stop rules and reproduce the RESULT
-lines of their reference logs. A change of physics that moves them is meant to fail here:
+lines of their reference logs, and the tools derive the same answer from their time series
+(one answer per run: the deck's peak and the tools' are the same sample of the same rows). A change of physics that moves them is meant to fail here:
 regenerate the logs with
   tools/rockdem lmp -in examples/labtests/in.NAME -log examples/labtests/log.NAME.ref
 and say why in the commit."""
@@ -10,8 +11,40 @@ import re
 import pytest
 
 from conftest import ROOT, run_lammps
+from rockdem_tools import io as rio
+from rockdem_tools import labtests as lt
 
 EX = ROOT / "examples" / "labtests"
+
+
+def same(deck, tool):
+    """The deck prints about 6 significant digits; the tools' value rounded so is the same."""
+    return float(f"{tool:.6g}") == float(deck)
+
+
+def assert_one_answer(name, got, series_path):
+    """The deck's RESULT values and rockdem_tools' derivation from the time series agree, and
+    the series has each step once."""
+    ser = rio.read_series(series_path)
+    steps = ser["step"]
+    assert len(set(steps.tolist())) == steps.size, f"{name}: a step written twice"
+    assert (steps[1:] > steps[:-1]).all(), f"{name}: steps out of order"
+    if name.startswith("brazilian"):
+        d = lt.derive_brazilian(ser, got["diameter_m"], nsplit=got["split_cracks_required"],
+                                split_frac=got["split_frac"])
+        pairs = [("peak_force_N_per_m", d["Fmax_N_per_m"]), ("sigma_t_MPa", d["sigma_t_MPa"]),
+                 ("peak_step", d["step_at_peak"])]
+        if got["split_step"] > 0:
+            pairs += [("split_step", d["step_at_split"]),
+                      ("force_after_split_N_per_m", d["force_after_split_N_per_m"])]
+        else:
+            assert d["split_index"] is None, f"{name}: the tools found a split the deck did not"
+    else:
+        d = lt.derive_compression(ser)
+        pairs = [("peak_stress_MPa", d["peak_MPa"]), ("strain_at_peak", d["strain_at_peak"]),
+                 ("peak_step", d["step_at_peak"])]
+    for k, v in pairs:
+        assert same(got[k], v), f"{name}: deck {k} = {got[k]}, tools {v}"
 
 
 def results(text):
@@ -38,9 +71,20 @@ def test_labtest_example_matches_its_reference_log(name, tmp_path):
     out = tmp_path / "results" / f"example-{name}"
     for f in ("specimen.restart", "timeseries.txt", "cracks.txt", "final.dump"):
         assert (out / f).is_file() and (out / f).stat().st_size > 0, f
+    assert_one_answer(name, got, out / "timeseries.txt")
     # each stopped by its rule, not by maxsteps
     assert got["steps"] < 3000000
     if name == "brazilian":
         assert got["split_step"] > 0 and got["sigma_t_MPa"] > 0
     else:
         assert got["peak_stress_MPa"] > 0
+
+
+def test_curved_jaw_brazilian_has_one_answer(tmp_path):
+    """The Brazilian example between curved jaws: the deck and the tools agree."""
+    res = run_lammps((EX / "in.brazilian").read_text(), tmp_path, timeout=600,
+                     variables={"jaws": "curved"})
+    got = results(res.stdout)
+    assert got["jaws"] == "curved"
+    assert_one_answer("brazilian-curved", got, tmp_path / "results" / "example-brazilian" /
+                      "timeseries.txt")
