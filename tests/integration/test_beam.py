@@ -1,4 +1,4 @@
-"""Axially compressed beam in four-point bending (inputs/beam.lmp, lab-tests.md section 4): the
+"""Axially compressed beam in four-point bending (inputs/beam.lmp, doc/lab-tests.md section 4): the
 built geometry, a small beam run to its stop rule on 1 and 2 ranks with every output, the load
 ratio held within 2 % of R until failure, bad input, and the analysis of rockdem_tools.beam."""
 import json
