@@ -2,6 +2,9 @@
    ROCKDEM package for LAMMPS: crack log of parallel-bond failures.
    Each failure is recorded once, on one rank, by bond rock/pbond; records are gathered to
    rank 0 and written sorted by (step, id1, id2), so the file is the same for any rank count.
+   With `local N` the records of the last N steps are also a local array (the way BPM's fix
+   store/local hands broken bonds to dump local), so OVITO and lammps.formats read the cracks
+   from a dump local file.
 ------------------------------------------------------------------------- */
 
 #include "fix_rock_crack.h"
@@ -17,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <numeric>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -24,7 +28,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixRockCrack::FixRockCrack(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), fp(nullptr), filename(nullptr), append(0), vector_step(-1)
+    Fix(lmp, narg, arg), fp(nullptr), filename(nullptr), append(0), flush_every(100),
+    local_every(0), nlocal_max(0), vector_step(-1)
 {
   vector_flag = 1;
   size_vector = 4;
@@ -44,19 +49,37 @@ FixRockCrack::FixRockCrack(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "every") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/crack every", error);
-      nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (nevery <= 0)
+      flush_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (flush_every <= 0)
         error->all(FLERR, "Fix rock/crack every: the interval must be a positive integer, got {}",
-                   nevery);
+                   flush_every);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "local") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/crack local", error);
+      local_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (local_every <= 0)
+        error->all(FLERR,
+                   "Fix rock/crack local: the interval must be a positive integer (the steps "
+                   "between dump local outputs), got {}",
+                   local_every);
       iarg += 2;
     } else if (strcmp(arg[iarg], "append") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/crack append", error);
       append = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else {
-      error->all(FLERR, "Fix rock/crack: unknown keyword '{}' (valid: file, every, append)",
+      error->all(FLERR, "Fix rock/crack: unknown keyword '{}' (valid: file, every, append, local)",
                  arg[iarg]);
     }
+  }
+  // end_of_step runs on the multiples of nevery: both intervals are multiples of it
+  nevery = local_every ? std::gcd(flush_every, local_every) : flush_every;
+  if (local_every) {
+    local_flag = 1;
+    size_local_cols = NCOL;
+    size_local_rows = 0;
+    local_freq = local_every;
+    array_local = nullptr;
   }
 
   if (filename && comm->me == 0) {
@@ -65,10 +88,11 @@ FixRockCrack::FixRockCrack(LAMMPS *lmp, int narg, char **arg) :
       error->one(FLERR, "Fix rock/crack: cannot open crack file {}: {}", filename,
                  utils::getsyserror());
     if (!append)
-      fprintf(fp, "# ROCKDEM crack log: one row per broken parallel bond\n"
-                  "# mode: 1 = tension, 2 = shear; angle in degrees [0,180) ccw from +x;"
-                  " size = 2 Rbar; forces and moment at failure (Fn tension positive)\n"
-                  "# step time mode id1 id2 x y angle size fn fs moment\n");
+      fprintf(fp,
+              "# ROCKDEM crack log: one row per broken parallel bond\n"
+              "# mode: 1 = tension, 2 = shear; angle in degrees [0,180) ccw from +x;"
+              " size = 2 Rbar; forces and moment at failure (Fn tension positive)\n"
+              "# step time mode id1 id2 x y angle size fn fs moment\n");
   }
 }
 
@@ -78,6 +102,7 @@ FixRockCrack::~FixRockCrack()
 {
   if (fp) fclose(fp);
   delete[] filename;
+  memory->destroy(array_local);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -116,7 +141,26 @@ void FixRockCrack::end_of_step()
 {
   const bigint step = update->ntimestep;
   // flush on the interval and at the end of the run (write_restart flushes by itself)
-  if ((step % nevery == 0) || step == update->laststep) flush();
+  if ((step % flush_every == 0) || step == update->laststep) flush();
+  if (local_every && step % local_every == 0) publish_local();
+}
+
+/* ----------------------------------------------------------------------
+   the local array for dump local: this rank's records of the last local interval
+------------------------------------------------------------------------- */
+
+void FixRockCrack::publish_local()
+{
+  const int n = static_cast<int>(local_pending.size() / NCOL);
+  if (n > nlocal_max) {
+    nlocal_max = n;
+    memory->destroy(array_local);
+    memory->create(array_local, nlocal_max, NCOL, "rock/crack:array_local");
+  }
+  for (int r = 0; r < n; r++)
+    for (int c = 0; c < NCOL; c++) array_local[r][c] = local_pending[r * NCOL + c];
+  size_local_rows = n;
+  local_pending.clear();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -131,6 +175,7 @@ void FixRockCrack::post_run()
 void FixRockCrack::add(const double *record)
 {
   pending.insert(pending.end(), record, record + NCOL);
+  if (local_every) local_pending.insert(local_pending.end(), record, record + NCOL);
   pending_local[0]++;
   pending_local[static_cast<int>(record[MODE])]++;
 }
@@ -236,5 +281,6 @@ void FixRockCrack::restart(char *buf)
 
 double FixRockCrack::memory_usage()
 {
-  return (double) pending.capacity() * sizeof(double);
+  return (double) (pending.capacity() + local_pending.capacity() + nlocal_max * NCOL) *
+      sizeof(double);
 }

@@ -43,14 +43,19 @@ class FixRockCrack : public Fix {
   FILE *fp;
   char *filename;
   int append;
-  bigint counts[3];         // total, tension, shear committed across ranks (all ranks agree)
-  bigint pending_local[3];  // local counts not yet reduced
+  int flush_every;    // file flush interval (every)
+  int local_every;    // 0, or N of `local N`: the local array holds the last N steps' cracks
+  std::vector<double> local_pending;    // local records since the last local interval
+  int nlocal_max;
+  bigint counts[3];           // total, tension, shear committed across ranks (all ranks agree)
+  bigint pending_local[3];    // local counts not yet reduced
   bigint vector_step;
   double vector_cache[4];
-  double released_local;    // released energy on this rank (rank 0 also holds a restart's)
+  double released_local;          // released energy on this rank (rank 0 also holds a restart's)
   std::vector<double> pending;    // local records not yet written
 
   void flush();
+  void publish_local();
 };
 
 }    // namespace LAMMPS_NS

@@ -19,6 +19,9 @@
    rock/checkpoint truncate/setup FILE .. the same for rows < the current step (fix print files:
                                           the resumed run's setup writes that row again)
    rock/checkpoint truncate/dump FILE ... keep the text-dump frames of steps < the current step
+   rock/checkpoint truncate/local FILE .. the same for steps <= the current step (dump local of
+                                          fix rock/crack: the frame at the checkpoint holds the
+                                          cracks before it, which a resume does not record again)
 
    A kill at any moment leaves either the previous or the new checkpoint complete: BASE.vars
    is written under a temporary name and renamed (atomic on POSIX) only after the restart is
@@ -57,8 +60,7 @@ std::string read_var(const std::string &file, const std::string &name)
   while (std::getline(in, line)) {
     std::istringstream ls(line);
     std::string w1, w2, w3, w4;
-    if ((ls >> w1 >> w2 >> w3 >> w4) && w1 == "variable" && w2 == name && w3 == "index")
-      return w4;
+    if ((ls >> w1 >> w2 >> w3 >> w4) && w1 == "variable" && w2 == name && w3 == "index") return w4;
   }
   return "";
 }
@@ -89,12 +91,18 @@ void RockCheckpoint::command(int narg, char **arg)
   } else if (action == "clear") {
     if (narg != 2) error->all(FLERR, "rock/checkpoint clear: expected one BASE, got {}", narg - 1);
     clear(arg[1]);
-  } else if (action == "truncate" || action == "truncate/setup" || action == "truncate/dump") {
-    const int mode = action == "truncate" ? KEEP_NOW : (action == "truncate/setup" ? BEFORE : DUMP);
+  } else if (action == "truncate" || action == "truncate/setup" || action == "truncate/dump" ||
+             action == "truncate/local") {
+    const int mode = action == "truncate" ? KEEP_NOW
+        : action == "truncate/setup"      ? BEFORE
+        : action == "truncate/dump"       ? DUMP
+                                          : DUMP_KEEP_NOW;
     for (int i = 1; i < narg; i++) truncate(arg[i], mode);
   } else {
-    error->all(FLERR, "rock/checkpoint: unknown action '{}' (valid: save, load, check, "
-               "clear, truncate, truncate/setup, truncate/dump)", action);
+    error->all(FLERR,
+               "rock/checkpoint: unknown action '{}' (valid: save, load, check, "
+               "clear, truncate, truncate/setup, truncate/dump, truncate/local)",
+               action);
   }
 }
 
@@ -172,8 +180,10 @@ void RockCheckpoint::save(const std::string &base, int nvar, char **vars)
     FILE *fp = fopen(tmp.c_str(), "w");
     if (!fp)
       error->one(FLERR, "rock/checkpoint save: cannot open {}: {}", tmp, utils::getsyserror());
-    fmt::print(fp, "# ROCKDEM checkpoint at step {}\nvariable ckpt_step index {}\n"
-               "variable ckpt_restart index {}\n{}", step, step, restart, body);
+    fmt::print(fp,
+               "# ROCKDEM checkpoint at step {}\nvariable ckpt_step index {}\n"
+               "variable ckpt_restart index {}\n{}",
+               step, step, restart, body);
     if (fclose(fp) != 0 || std::rename(tmp.c_str(), varsfile.c_str()) != 0)
       error->one(FLERR, "rock/checkpoint save: cannot write {}: {}", varsfile,
                  utils::getsyserror());
@@ -243,8 +253,8 @@ void RockCheckpoint::check(const std::string &base)
                           value);
       else if (value != now)
         msg = fmt::format("{} was saved with {} = {}, this run has {} = {}: a resume must be "
-                          "the same command (or remove {})", varsfile, name, value, name, now,
-                          varsfile);
+                          "the same command (or remove {})",
+                          varsfile, name, value, name, now, varsfile);
     }
     // a value of the set defined now that the checkpoint did not have (e.g. -var p_new 1)
     for (const auto &prefix : prefixes)
@@ -307,7 +317,7 @@ void RockCheckpoint::truncate(const std::string &file, int mode)
   std::vector<std::string> keep;
   std::string line;
   long long dropped = 0;
-  const bool dump = mode == DUMP;
+  const bool dump = mode == DUMP || mode == DUMP_KEEP_NOW;
   if (!dump) {
     // comment lines after the first row (e.g. the title fix print writes on a resume) are kept
     // only where a kept row follows them: those of the killed run go with its rows
@@ -350,9 +360,11 @@ void RockCheckpoint::truncate(const std::string &file, int mode)
       } else if (want_step) {
         long long s;
         if (!first_step(line, s))
-          error->one(FLERR, "rock/checkpoint truncate/dump: {} is not a text dump (bad step "
-                     "line '{}')", file, line);
-        drop = s >= now;
+          error->one(FLERR,
+                     "rock/checkpoint truncate/dump: {} is not a text dump (bad step "
+                     "line '{}')",
+                     file, line);
+        drop = mode == DUMP ? s >= now : s > now;
         want_step = false;
       }
       frame.push_back(line);
@@ -367,8 +379,7 @@ void RockCheckpoint::truncate(const std::string &file, int mode)
     error->one(FLERR, "rock/checkpoint truncate: cannot open {}: {}", tmp, utils::getsyserror());
   for (const auto &l : keep) fmt::print(fp, "{}\n", l);
   if (fclose(fp) != 0 || std::rename(tmp.c_str(), file.c_str()) != 0)
-    error->one(FLERR, "rock/checkpoint truncate: cannot write {}: {}", file,
-               utils::getsyserror());
+    error->one(FLERR, "rock/checkpoint truncate: cannot write {}: {}", file, utils::getsyserror());
   utils::logmesg(lmp, "rock/checkpoint truncate: {}: {} {} after step {} dropped\n", file, dropped,
                  dump ? "frames" : "rows", now);
 }

@@ -25,7 +25,7 @@ class RockCheckpoint : public Command {
 
  private:
   void save(const std::string &base, int nvar, char **vars);
-  enum { KEEP_NOW, BEFORE, DUMP };
+  enum { KEEP_NOW, BEFORE, DUMP, DUMP_KEEP_NOW };
   void load(const std::string &base);
   void check(const std::string &base);
   void clear(const std::string &base);

@@ -83,3 +83,17 @@ def lmp(tmp_path):
     def _run(deck, np_ranks=1, variables=None, subdir="run", check=True, timeout=600):
         return run_lammps(deck, tmp_path / subdir, np_ranks, variables, timeout, check)
     return _run
+
+
+@pytest.fixture
+def captured(monkeypatch):
+    """The figures the plot functions save, kept open for inspection (and still written)."""
+    import matplotlib.figure
+    figs = []
+    real = matplotlib.figure.Figure.savefig
+
+    def keep(self, *a, **k):
+        figs.append(self)
+        return real(self, *a, **k)
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", keep)
+    return figs

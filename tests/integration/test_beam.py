@@ -176,6 +176,15 @@ def test_one_answer(run1):
     for k in ("peak_notch_stress_MPa", "peak_notch_stress_meas_MPa", "peak_fv_N"):
         assert float(f"{s[k]:.6g}") == res[k], f"deck {k} = {res[k]}, tools {s[k]}"
     assert s["peak_step"] == res["peak_step"]
+    assert "WARNING" not in (out / "log.lammps").read_text()
+
+
+def test_plot_writes_the_four_figures(run1, tmp_path, captured):
+    from rockdem_tools import runplots
+    out, res = run1
+    paths = runplots.plot_run(out, tmp_path)
+    assert [p.name for p in paths] == list(runplots.FIGURES) and all(p.is_file() for p in paths)
+    assert len(captured[-1].axes) == 2     # the crack map at the peak and at the end
 
 
 def test_small_beam_on_two_ranks(run2):

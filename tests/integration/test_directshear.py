@@ -156,8 +156,9 @@ def test_chunk_um_sets_the_windows_in_shear(spec, run1, tmp_path):
     assert r["normal_settle_steps"] % steps == 0 and r["steps"] % steps == 0
     assert r["normal_stress_max_rel_dev"] < 0.02
     assert r["peak_shear_MPa"] == pytest.approx(r0["peak_shear_MPa"], rel=0.1)
+    # both RESULT values carry 6 significant digits
     assert r0["chunk_steps"] == 500 and r0["chunk_shear_um"] == pytest.approx(
-        500 * 0.1 * r0["timestep_s"] * 1e6, rel=1e-9)
+        500 * 0.1 * r0["timestep_s"] * 1e6, rel=1e-5)
 
 
 def test_analysis_contract(run1, tmp_path):
@@ -195,6 +196,15 @@ def test_one_answer(run1):
     shear = ser["step"] >= r["shear_start_step"]
     kp = int(np.argmax(ser["shear_stress_MPa"][shear]))
     assert int(ser["step"][shear][kp]) == r["peak_step"]
+    assert "WARNING" not in (d / "log.lammps").read_text()
+
+
+def test_plot_writes_the_four_figures(run1, tmp_path, captured):
+    from rockdem_tools import runplots
+    d, r = run1
+    paths = runplots.plot_run(d, tmp_path)
+    assert [p.name for p in paths] == list(runplots.FIGURES) and all(p.is_file() for p in paths)
+    assert len(captured[-1].axes) == 2     # the crack map at the peak and at the end
 
 
 def test_two_ranks(spec, run1, tmp_path):

@@ -13,6 +13,7 @@ import pytest
 from conftest import ROOT, run_lammps
 from rockdem_tools import io as rio
 from rockdem_tools import labtests as lt
+from rockdem_tools import runplots
 
 EX = ROOT / "examples" / "labtests"
 
@@ -47,6 +48,27 @@ def assert_one_answer(name, got, series_path):
         assert same(got[k], v), f"{name}: deck {k} = {got[k]}, tools {v}"
 
 
+def check_figures(run_dir, log, outdir, captured):
+    """`tools/rockdem plot` writes its four figures; each axes has a label with a unit and a
+    legend. Returns the figures (matplotlib) in the order of runplots.FIGURES."""
+    n0 = len(captured)
+    paths = runplots.plot_run(run_dir, outdir, log)
+    assert [p.name for p in paths] == list(runplots.FIGURES)
+    for p in paths:
+        assert p.is_file() and p.stat().st_size > 10000, p
+    figs = captured[n0:]
+    assert len(figs) == 4
+    for name, fig in zip(runplots.FIGURES, figs):
+        for ax in fig.axes:
+            if ax.name == "polar":
+                assert "per bin" in ax.get_ylabel(), name
+            else:
+                for lab in (ax.get_xlabel(), ax.get_ylabel()):
+                    assert "(" in lab and ")" in lab, f"{name}: axis label {lab!r} has no unit"
+            assert ax.get_legend() is not None, f"{name}: an axes without a legend"
+    return figs
+
+
 def results(text):
     out = {}
     for k, v in re.findall(r"^RESULT (\S+) (\S+)\s*$", text, re.M):
@@ -58,7 +80,7 @@ def results(text):
 
 
 @pytest.mark.parametrize("name", ["ucs", "biaxial", "brazilian"])
-def test_labtest_example_matches_its_reference_log(name, tmp_path):
+def test_labtest_example_matches_its_reference_log(name, tmp_path, captured):
     ref = results((EX / f"log.{name}.ref").read_text())
     res = run_lammps((EX / f"in.{name}").read_text(), tmp_path, timeout=600)
     got = results(res.stdout)
@@ -72,6 +94,19 @@ def test_labtest_example_matches_its_reference_log(name, tmp_path):
     for f in ("specimen.restart", "timeseries.txt", "cracks.txt", "final.dump"):
         assert (out / f).is_file() and (out / f).stat().st_size > 0, f
     assert_one_answer(name, got, out / "timeseries.txt")
+    # quiet: no warning at the decks' defaults
+    assert "WARNING" not in res.stdout, [l for l in res.stdout.splitlines() if "WARNING" in l]
+    (tmp_path / "log.txt").write_text(res.stdout)
+    figs = check_figures(out, tmp_path / "log.txt", tmp_path / "figures", captured)
+    if name == "ucs":
+        # the axial curve spans the strain axis: lateral strain of spalled fragments does not
+        # squeeze it into a sliver
+        ax = figs[0].axes[0]
+        lo, hi = ax.get_xlim()
+        ea = 100 * rio.read_series(out / "timeseries.txt")["axial_strain"]
+        assert (ea.max() - 0.0) / (hi - lo) > 0.35
+    # the crack map has the specimen at the peak and at the end
+    assert len(figs[3].axes) == 2
     # each stopped by its rule, not by maxsteps
     assert got["steps"] < 3000000
     if name == "brazilian":

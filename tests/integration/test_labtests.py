@@ -42,6 +42,18 @@ def test_genesis_targets(specimen):
     assert (disks - free) / disks >= 0.99, "clumped fraction reaches its target"
 
 
+def test_stiff_set_genesis_ends_with_at_most_one_percent_floaters(tmp_path):
+    """ldb-clumped (sigma0 / Ec about 2e-6): its floaters lose their contacts again in the
+    settling rounds (about 2 % after 40), and the last placement without settling leaves at
+    most 1 % at the bonding, at the isotropic stress within 5 % of sigma0."""
+    g = runner.genesis("ldb-clumped", 0.015, 0.03, 1, tmp_path, quiet=True)
+    assert g["floaters"] <= math.floor(0.01 * g["disks"])
+    assert abs(g["isotropic_stress_Pa"] / g["target_stress_Pa"] - 1) < 0.05
+    log = (tmp_path / "genesis.log").read_text()
+    m = re.search(r"GENESIS note: (\d+) floaters after the settling rounds, (\d+) once placed", log)
+    assert m and int(m.group(1)) > g["floaters"] == int(m.group(2))
+
+
 @pytest.fixture(scope="module")
 def demo_specimens(tmp_path_factory):
     """The demo's specimen (15 x 30 mm, about 1200 disks, seed 1) made on 1 and on 2 ranks."""
@@ -94,22 +106,11 @@ def test_specimen_report(specimen):
 
 
 def read_data_bonds_and_mols(path):
-    lines = Path(path).read_text().splitlines()
-    atoms = {}
-    k = lines.index("Atoms # hybrid")
-    for line in lines[k + 2:]:
-        p = line.split()
-        if not p:
-            break
-        atoms[int(p[0])] = int(p[7])          # id type x y z diameter density molecule
-    k = lines.index("Bonds")
-    bonds = []
-    for line in lines[k + 2:]:
-        p = line.split()
-        if len(p) < 4:
-            break
-        bonds.append((int(p[2]), int(p[3])))
-    return atoms, bonds
+    """{atom id: molecule id} and the bonds (id1, id2) of a genesis data file."""
+    from rockdem_tools import specimen as sp
+    a, b = sp.read_data_file(path)
+    return dict(zip(a["id"].tolist(), a["mol"].tolist())), list(zip(b["i"].tolist(),
+                                                                     b["j"].tolist()))
 
 
 def test_no_bond_inside_a_clump(specimen):
@@ -177,27 +178,26 @@ def test_compression_stops_by_its_rule_and_values_are_ordered(tests_done):
 
 
 def test_brazilian_fmax_is_frozen_at_the_split(tests_done):
-    """The deck's Fmax is the largest force it saw (at its checks, every chunk = 1000 steps)
-    up to the split, and the test ran on past it to 2 x the displacement at the peak; the
-    tool's sigma_t (every 100-step row) finds the same split."""
+    """The deck's Fmax is the largest force of the series' rows up to the split (the first row
+    below 0.3 x the peak with cracks since it), the largest force after the split is that of
+    the rows from the split on, and the test ran on past it to 2 x the displacement at the
+    peak; the tools find the same split and the same peak."""
     d, r = tests_done["braz"]
     t = report.load_test("brazilian", d / "timeseries.txt", log=d / "log.lammps")
     s, dv = t["series"], t["derived"]
     split = r["split_step"]
     assert split > 0, "the disk split before the stop"
     step, F = s["step"], s["force_N_per_m"]
-    checks = (step - step[0]) % 1000 == 0
-    assert r["peak_force_N_per_m"] == pytest.approx(np.max(F[checks & (step <= split)]),
-                                                     rel=1e-6)
-    assert r["force_after_split_N_per_m"] == pytest.approx(
-        np.max(F[checks & (step >= split)]), rel=1e-6)
+    # RESULT values carry 6 significant digits
+    assert r["peak_force_N_per_m"] == pytest.approx(np.max(F[step <= split]), rel=1e-5)
+    assert r["force_after_split_N_per_m"] == pytest.approx(np.max(F[step >= split]), rel=1e-5)
     k = int(np.argmin(np.abs(step - split)))
     assert r["split_frac"] == 0.3 and F[k] < 0.3 * r["peak_force_N_per_m"]
     assert s["cracks_total"][k] >= r["split_cracks_required"]
     assert s["displacement"][-1] > 2 * s["displacement"][dv["peak_index"]] * 0.9
     assert dv["split_rule"] and dv["split_index"] is not None
-    assert dv["step_at_split"] <= split
-    # (the deck checks every 1000 steps, the tools every 100: never lower, to round-off)
+    assert dv["step_at_split"] == split
+    assert dv["Fmax_N_per_m"] == pytest.approx(r["peak_force_N_per_m"], rel=1e-5)
     assert r["sigma_t_MPa"] * (1 - 1e-9) <= dv["sigma_t_MPa"] <= 1.1 * r["sigma_t_MPa"]
 
 
@@ -308,21 +308,11 @@ def test_cluster_genesis(tmp_path):
                         quiet=True)
     assert r["clumps"] == "cluster"
     assert not (tmp_path / "clumps.rigid").exists()
-    lines = (tmp_path / "specimen.data").read_text().splitlines()
-    mols = {}
-    k = lines.index("Atoms # hybrid")
-    for line in lines[k + 2:]:
-        p = line.split()
-        if not p:
-            break
-        mols[int(p[0])] = int(p[7])
-    k = lines.index("Bonds")
+    from rockdem_tools import specimen as sp
+    a, b = sp.read_data_file(tmp_path / "specimen.data")
+    mols = dict(zip(a["id"].tolist(), a["mol"].tolist()))
     types = {1: 0, 2: 0}
-    for line in lines[k + 2:]:
-        p = line.split()
-        if len(p) < 4:
-            break
-        t, i, j = int(p[1]), int(p[2]), int(p[3])
+    for t, i, j in b.tolist():
         types[t] += 1
         assert (mols[i] == mols[j]) == (t == 2), f"bond {i}-{j} of type {t}"
     assert types[2] > 0 and types[1] > types[2]
@@ -361,7 +351,7 @@ def test_brazilian_curved_jaws(specimen, tmp_path, np_ranks):
                         tmp_path, np_ranks=np_ranks, quiet=True)
     assert r["jaws"] == "curved"
     log = (tmp_path / "log.lammps").read_text()
-    D = r["diameter_m"]
+    D = num(log, "D")    # the RESULT line has 6 digits
     xc = num(log, "xc")
     y0, y1 = num(log, "y0"), num(log, "y1")
     # each jaw is placed where it touches its first disk: at or beyond the disk's extreme

@@ -37,11 +37,13 @@ def specimen(tmp_path_factory):
     return out
 
 
-def call(kind, spec, out, ranks, speed, checkpoint, sigma3=0.0):
+def call(kind, spec, out, ranks, speed, checkpoint, sigma3=0.0, dumpevery=0):
     """The Python source of the runner call (the 'command' that is killed and re-run)."""
     if kind == "compression":
+        dv = {"dumpevery": dumpevery} if dumpevery else None
         return (f"runner.compression({PSET!r}, {str(spec)!r}, {sigma3!r}, {speed!r}, "
-                f"{str(out)!r}, checkpoint={checkpoint}, np_ranks={ranks}, quiet=True)")
+                f"{str(out)!r}, checkpoint={checkpoint}, np_ranks={ranks}, quiet=True, "
+                f"deck_vars={dv!r})")
     jaws = "curved" if kind == "brazilian-curved" else "flat"
     return (f"runner.brazilian({PSET!r}, {str(spec)!r}, {speed!r}, {str(out)!r}, "
             f"checkpoint={checkpoint}, np_ranks={ranks}, quiet=True, jaws={jaws!r})")
@@ -139,10 +141,9 @@ def compare(res, ref, out, refdir, ckpt_step):
     for f in ("cracks.txt", "timeseries.txt", "final.dump"):
         assert (out / f).read_bytes() == (refdir / f).read_bytes(), f"{f} differs"
     ts = rows(out / "timeseries.txt")
-    # continuous: rows every printevery steps, each step once but at the chunk boundaries
-    # (fix print writes the boundary row again at each run's setup, in both runs alike)
+    # continuous: a row every printevery steps, each step once
     steps = ts[:, 0]
-    assert np.all(np.diff(steps) >= 0) and set(np.diff(steps)) <= {0.0, 100.0}
+    assert set(np.diff(steps)) == {100.0}
     assert ckpt_step in steps and steps[-1] > ckpt_step
     # the tools read it with its header (the continuation comment is one word, never a header)
     from rockdem_tools import io
@@ -182,6 +183,42 @@ def test_kill_and_resume_matches_uninterrupted(tmp_path, specimen, kind, ranks, 
     if kind == "compression":
         c = rows(out / "cracks.txt")
         assert c.shape[0] > 10 and c[:, 0].max() > ckpt, "cracks form after the checkpoint"
+
+
+def test_dump_series_resume_matches(tmp_path, specimen):
+    """-var dumpevery: the particle dump, the crack dump local and the bond dump local of a
+    killed and resumed run are those of the uninterrupted one, byte for byte; the crack dump
+    holds every crack of the log once."""
+    spec = specimen / "specimen.restart"
+    refdir, out = tmp_path / "ref", tmp_path / "killed"
+    prepare(specimen, refdir)
+    prepare(specimen, out)
+    ref, span = timed_call(call("compression", spec, refdir, 1, 0.1, 3000, dumpevery=1000))
+    src = call("compression", spec, out, 1, 0.1, 3000, dumpevery=1000)
+    ckpt = kill_after_checkpoint(src, out, seed=11, delay=span_delay(span))
+    res = run_call(src)
+    compare(res, ref, out, refdir, ckpt)
+    for f in ("dump.particles", "cracks.local", "bonds.local", "peak.dump"):
+        assert (out / f).read_bytes() == (refdir / f).read_bytes(), f"{f} differs"
+    local = read_local(out / "cracks.local")
+    log = rows(out / "cracks.txt")
+    assert sum(len(r) for r in local.values()) == log.shape[0] > 10
+    # one frame per output step (no empty frame of the checkpoint step written again)
+    assert (out / "cracks.local").read_text().count("ITEM: TIMESTEP") == len(local)
+    assert all(s % 1000 == 0 for s in local)
+    ids = {(int(r[1]), int(r[4]), int(r[5])) for rr in local.values() for r in rr}
+    assert ids == {(int(r[0]), int(r[3]), int(r[4])) for r in log}
+
+
+def read_local(path):
+    """A LAMMPS dump local in ten lines: {step: rows (lists of floats)}."""
+    frames, lines = {}, Path(path).read_text().splitlines()
+    for k, line in enumerate(lines):
+        if line == "ITEM: TIMESTEP":
+            step, n = int(lines[k + 1]), int(lines[k + 3])
+            head = next(j for j in range(k, len(lines)) if lines[j].startswith("ITEM: ENTRIES"))
+            frames[step] = [list(map(float, r.split())) for r in lines[head + 1:head + 1 + n]]
+    return frames
 
 
 def test_biaxial_resume_matches(tmp_path, specimen):

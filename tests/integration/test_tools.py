@@ -457,20 +457,6 @@ def test_calibrate_refuses_a_folder_of_other_settings(tmp_path):
 
 # ------------------------------------------------------------- what the figures show
 
-@pytest.fixture
-def captured(monkeypatch):
-    """The figures the plot functions save, kept open for inspection (and still written)."""
-    import matplotlib.figure
-    figs = []
-    real = matplotlib.figure.Figure.savefig
-
-    def keep(self, *a, **k):
-        figs.append(self)
-        return real(self, *a, **k)
-    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", keep)
-    return figs
-
-
 def test_crack_map_shows_every_crack_and_disk(tmp_path, crackfile, captured):
     from matplotlib.collections import EllipseCollection, LineCollection
     from rockdem_tools import plots
@@ -523,3 +509,34 @@ def test_front_door_runs_the_tools(crackfile, tmp_path):
                        timeout=300)
     assert r.returncode == 0, r.stderr
     assert "6 cracks (tension 4, shear 2)" in r.stdout
+
+
+def test_demo_writes_only_into_its_folder(tmp_path, monkeypatch):
+    """The main job's record (demo.json) goes to its output folder; the repository's tracked
+    files are as they were (bench/demo.py keeps the committed record)."""
+    import json as _json
+    import subprocess as _sp
+    from rockdem_tools import calibrate as cal
+    from rockdem_tools import report as rep
+    root = cal.ROOT
+
+    def status():
+        return _sp.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+                       capture_output=True, text=True).stdout
+
+    before = status()
+    seen = {}
+
+    def fake_calibrate(pset, seeds, width, height, out, **kw):
+        seen["out"] = Path(out)
+        Path(out).mkdir(parents=True, exist_ok=True)
+        return {"disks": 1216}, 1.0
+
+    monkeypatch.setattr(cal, "calibrate", fake_calibrate)
+    monkeypatch.setattr(rep, "format_table", lambda s: "table")
+    monkeypatch.chdir(tmp_path)
+    cal.demo()
+    assert seen["out"] == Path("results") / "demo"      # the caller's directory
+    rec = _json.loads((tmp_path / "results" / "demo" / "demo.json").read_text())
+    assert rec["disks"] == 1216 and rec["seconds"] >= 0
+    assert status() == before

@@ -1,6 +1,4 @@
-"""Command line: python3 -m rockdem_tools {demo,cracks,plot-cracks,derive,report,beam} ..."""
-
-"""Command line: python3 -m rockdem_tools {demo,cracks,plot-cracks,derive,report,directshear} ..."""
+"""Command line: python3 -m rockdem_tools {demo,plot,cracks,plot-cracks,derive,report,...} ..."""
 import argparse
 import json
 import os
@@ -31,6 +29,12 @@ def _cmd_cracks(args):
         for i in range(len(e) - 1):
             print(f"  {e[i]:6.1f}-{e[i + 1]:<6.1f}     {r['tension'][i]:7d}  {r['shear'][i]:5d}")
     return 0
+
+
+def _cmd_plot(args):
+    from . import runplots
+    for p in runplots.plot_run(args.dir, args.outdir, args.log):
+        print(p)
 
 
 def _cmd_plot_cracks(args):
@@ -231,7 +235,7 @@ def _cmd_beam(args):
                      np_ranks=args.np, spec=args.spec)
         seconds = r["seconds"]
     s = beam.report(args.dir, args.outdir, set_name=args.set if args.run else None,
-                    seconds=seconds)
+                    log=args.log, seconds=seconds)
     keys = ("peak_notch_stress_MPa", "dilation_onset_MPa", "load_ratio_mean",
             "load_ratio_max_rel_dev", "tension_cracks_pre_peak", "shear_cracks_pre_peak",
             "tension_cracks_post_peak", "shear_cracks_post_peak", "disks", "seconds")
@@ -368,6 +372,15 @@ def build_parser():
     c.add_argument("--json", action="store_true", help="print the summary as JSON")
     c.set_defaults(func=_cmd_cracks)
 
+    pl = sub.add_parser("plot", help="the pictures of one lab-test run: load curve, crack "
+                        "count, rose, crack map at the peak and at the end (PNG)")
+    pl.add_argument("dir", help="run folder of a deck (timeseries.txt or beam.txt, cracks.txt, "
+                    "final.dump, peak.dump or dump.particles)")
+    pl.add_argument("-o", "--outdir", help="folder for the PNGs (default: the run folder)")
+    pl.add_argument("--log", help="the run's LAMMPS log, for its RESULT lines (default "
+                    "DIR/log.lammps)")
+    pl.set_defaults(func=_cmd_plot)
+
     pc = sub.add_parser("plot-cracks", help="crack map PNG on the disks of a dump")
     pc.add_argument("file", help="crack log (fix rock/crack file)")
     pc.add_argument("dump", help="LAMMPS text dump with x y radius columns")
@@ -404,6 +417,7 @@ def build_parser():
                         "(report, JSON, PNGs); with --run, run genesis and the deck first")
     bm.add_argument("dir", help="run folder (beam.txt, cracks.txt, dump.particles, log.lammps)")
     bm.add_argument("-o", "--outdir", default=None, help="report folder (default: dir)")
+    bm.add_argument("--log", default=None, help="the run's LAMMPS log (default DIR/log.lammps)")
     bm.add_argument("--run", action="store_true", help="run the beam deck into dir first")
     bm.add_argument("--set", default="sulfaset-clumped", help="parameter set (with --run)")
     bm.add_argument("--L", type=_pos_float, default=0.1, help="beam length, m (0.1)")

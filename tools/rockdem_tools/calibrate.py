@@ -106,8 +106,8 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
 def demo(out=None, pset="sulfaset-clumped", width=0.015, height=0.03, seed=1, jobs=2):
     """The main job: one sulfaset-clumped specimen, UCS, biaxial at 2 and 3 MPa and Brazilian,
     envelope, report; prints the table next to the laboratory and reference values and writes
-    bench/results/demo.json with the time it took."""
-    out = Path(out) if out else ROOT / "results" / "demo"
+    OUT/demo.json with the time it took (bench/demo.py keeps that record in bench/results)."""
+    out = Path(out) if out else Path("results") / "demo"
     t0 = time.time()
     # the demo's folder is its own: a demo with other options replaces the last one (said)
     summary, wall = calibrate(pset, [seed], width, height, out, jobs=jobs, force=True,
@@ -115,10 +115,8 @@ def demo(out=None, pset="sulfaset-clumped", width=0.015, height=0.03, seed=1, jo
                               title="ROCKDEM calibration demo: sulfaset-clumped",
                               command="tools/rockdem demo")
     seconds = time.time() - t0
-    res = ROOT / "bench" / "results"
-    res.mkdir(parents=True, exist_ok=True)
     disks = summary.get("disks") if isinstance(summary, dict) else None
-    (res / "demo.json").write_text(json.dumps({"seconds": seconds, "disks": disks,
+    (out / "demo.json").write_text(json.dumps({"seconds": seconds, "disks": disks,
                                                "set": pset, "width_mm": width * 1e3,
                                                "height_mm": height * 1e3}, indent=2) + "\n")
     print(report.format_table(summary))

@@ -189,9 +189,11 @@ def _checkpoint_vars(v, checkpoint):
     return v
 
 
-def compression(pset, spec, sigma3, speed, out, checkpoint=None, **kw):
+def compression(pset, spec, sigma3, speed, out, checkpoint=None, deck_vars=None, **kw):
+    """inputs/compression.lmp; deck_vars: other -var settings (e.g. dumpevery)."""
     v = _checkpoint_vars({"set": pset, "spec": spec, "sigma3": sigma3, "speed": speed,
                           "out": out}, checkpoint)
+    v.update(deck_vars or {})
     return run_deck("compression.lmp", v, out,
                     label=f"{'UCS' if sigma3 == 0 else f'biaxial {sigma3 / 1e6:g} MPa'} {Path(out).name}",
                     **kw)

@@ -18,13 +18,14 @@ class SpecimenError(ToolError, ValueError):
 
 def read_data_file(path):
     """Atoms (id, type, x, y, diameter, molecule) and bonds (type, id1, id2) of a LAMMPS data
-    file written with atom_style hybrid sphere bond."""
+    file written with atom_style bpm/sphere (genesis) or hybrid sphere bond (older specimens):
+    the style is the comment of the Atoms header."""
     path = Path(path)
     if not path.exists():
         raise SpecimenError(f"no data file {path}")
     lines = path.read_text().splitlines()
     atoms, bonds = [], []
-    section = None
+    section, style = None, "hybrid"
     for line in lines:
         s = line.split("#")[0].strip()
         if not s:
@@ -32,19 +33,28 @@ def read_data_file(path):
         head = s.split()[0]
         if head in ("Atoms", "Velocities", "Bonds", "Masses", "Pair", "Bond"):
             section = head
+            if head == "Atoms" and "#" in line:
+                style = line.split("#", 1)[1].split()[0] if line.split("#", 1)[1].split() \
+                    else style
             continue
         if re.match(r"^[A-Z][a-z]", s):
             section = None
             continue
         p = s.split()
         if section == "Atoms" and len(p) >= 8:
-            # id type x y z diameter density molecule (hybrid sphere bond)
-            atoms.append((int(p[0]), int(p[1]), float(p[2]), float(p[3]), float(p[5]),
-                          int(p[7])))
+            if style == "bpm/sphere":
+                # id molecule type diameter density x y z
+                atoms.append((int(p[0]), int(p[2]), float(p[5]), float(p[6]), float(p[3]),
+                              int(p[1])))
+            else:
+                # id type x y z diameter density molecule (hybrid sphere bond)
+                atoms.append((int(p[0]), int(p[1]), float(p[2]), float(p[3]), float(p[5]),
+                              int(p[7])))
         elif section == "Bonds" and len(p) >= 4:
             bonds.append((int(p[1]), int(p[2]), int(p[3])))
     if not atoms:
-        raise SpecimenError(f"{path}: no Atoms section with hybrid sphere bond columns")
+        raise SpecimenError(f"{path}: no Atoms section with bpm/sphere or hybrid sphere bond "
+                            f"columns")
     a = np.array(atoms, dtype=[("id", "i8"), ("type", "i4"), ("x", "f8"), ("y", "f8"),
                                ("d", "f8"), ("mol", "i8")])
     b = np.array(bonds, dtype=[("type", "i4"), ("i", "i8"), ("j", "i8")]) if bonds else \
