@@ -1,4 +1,4 @@
-# Headline of finding 8 (doc/targets.md) with the reference's 10 seeds: plain disks against the
+# Headline of finding 8 (doc/parameter-sets.md) with the reference's 10 seeds: plain disks against the
 # largest clumps of the clump_size study (3 mm stamps), same base set and tests.
 study: clump_headline
 base: ldb-parametric

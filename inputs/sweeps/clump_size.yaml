@@ -1,4 +1,4 @@
-# Parametric study 8 (doc/targets.md): rigid clumps of growing stamp radius (m); 0 = plain disks.
+# Parametric study 8 (doc/parameter-sets.md): rigid clumps of growing stamp radius (m); 0 = plain disks.
 study: clump_size
 base: ldb-parametric
 parameter: clump stamp radius (m)

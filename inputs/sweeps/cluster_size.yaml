@@ -1,4 +1,4 @@
-# Parametric study 6 (doc/targets.md): bonded clusters (stamped like clumps, intra-cluster bonds 10 x
+# Parametric study 6 (doc/parameter-sets.md): bonded clusters (stamped like clumps, intra-cluster bonds 10 x
 # stronger, disks free to rotate) of growing stamp radius (m); 0 = plain disks.
 study: cluster_size
 base: ldb-parametric

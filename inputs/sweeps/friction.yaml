@@ -1,4 +1,4 @@
-# Parametric study 2 (doc/targets.md): contact friction mu 0 -> 0.9 on plain disks. mu acts in the
+# Parametric study 2 (doc/parameter-sets.md): contact friction mu 0 -> 0.9 on plain disks. mu acts in the
 # tests only (pair_coeff re-issued by inputs/specimen_dynamics.lmp), so one specimen per seed.
 study: friction
 base: ldb-parametric

@@ -1,4 +1,4 @@
-# Finding 8 (doc/targets.md) read as "the calibrated clumped model against plain disks with the
+# Finding 8 (doc/parameter-sets.md) read as "the calibrated clumped model against plain disks with the
 # same micro-parameters": ldb-clumped with its clumps (contract, doc/results/calibration-ldb-
 # clumped.json) and without (p_clump_rad 0); the contract's specimen size, speeds and jaws.
 study: ldb_clumped_plain

@@ -1,4 +1,4 @@
-# Finding 7 (doc/targets.md) at the calibrated micro-parameters: the plain-disk twins of the
+# Finding 7 (doc/parameter-sets.md) at the calibrated micro-parameters: the plain-disk twins of the
 # ldb-clumped specimens (ldb_clumped_plain's specimens) with all rotations fixed.
 study: ldb_clumped_plain_norotate
 base: ldb-clumped

@@ -1,4 +1,4 @@
-# Parametric study 5 (doc/targets.md): particle size (set ldb-size, Rmax/Rmin 1.66), Rmin in m.
+# Parametric study 5 (doc/parameter-sets.md): particle size (set ldb-size, Rmax/Rmin 1.66), Rmin in m.
 study: particle_size
 base: ldb-size
 parameter: Rmin (m)

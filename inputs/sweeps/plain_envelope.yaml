@@ -1,4 +1,4 @@
-# Finding 1 (doc/targets.md): plain disks: sigma_t/sigma_c and the peak envelope (biaxial peaks).
+# Finding 1 (doc/parameter-sets.md): plain disks: sigma_t/sigma_c and the peak envelope (biaxial peaks).
 study: plain_envelope
 base: ldb-parametric
 parameter: set

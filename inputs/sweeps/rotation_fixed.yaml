@@ -1,4 +1,4 @@
-# Parametric study 7 (doc/targets.md): all particle rotations suppressed (fix rock/norotate) in the
+# Parametric study 7 (doc/parameter-sets.md): all particle rotations suppressed (fix rock/norotate) in the
 # tests, on the same plain-disk specimens.
 study: rotation_fixed
 base: ldb-parametric

@@ -1,4 +1,4 @@
-# Parametric study 3 (doc/targets.md): stiffness ratio kn/ks of contacts and bonds together, 1 -> 10.
+# Parametric study 3 (doc/parameter-sets.md): stiffness ratio kn/ks of contacts and bonds together, 1 -> 10.
 study: stiffness_ratio
 base: ldb-parametric
 parameter: kn/ks

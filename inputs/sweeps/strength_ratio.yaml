@@ -1,4 +1,4 @@
-# Parametric study 4 (doc/targets.md): bond strength ratio tau_c / sigma_c, 1 -> 30 (the spread of
+# Parametric study 4 (doc/parameter-sets.md): bond strength ratio tau_c / sigma_c, 1 -> 30 (the spread of
 # tau_c stays proportional: tau_sd = ratio x sigma_sd).
 study: strength_ratio
 base: ldb-parametric

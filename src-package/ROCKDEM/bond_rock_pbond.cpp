@@ -387,7 +387,7 @@ void BondRockPBond::check_clump_bonds()
       force->special_coul[3] != 1.0)
     error->all(FLERR,
                "Bond style rock/pbond requires special_bonds lj/coul 1 1 1: the contact acts "
-               "between bonded disks too (doc/model.md section 2)");
+               "between bonded disks too (doc/physics.md section 2)");
   bool rigid = false;
   for (const auto &ifix : modify->get_fix_list())
     if (ifix->rigid_flag) rigid = true;

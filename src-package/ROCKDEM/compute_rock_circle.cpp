@@ -1,5 +1,5 @@
 /* ----------------------------------------------------------------------
-   ROCKDEM package for LAMMPS: measurement circles (doc/model.md section 8, PFC 3.x).
+   ROCKDEM package for LAMMPS: measurement circles (doc/physics.md section 8, PFC 3.x).
 
    For each circle (centre, radius) a row of the global array: the porosity-corrected
    Love-Weber stress of the bodies whose centre lies in the circle,

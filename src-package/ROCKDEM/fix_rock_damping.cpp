@@ -1,5 +1,5 @@
 /* ----------------------------------------------------------------------
-   ROCKDEM package for LAMMPS: PFC local damping (doc/model.md section 6).
+   ROCKDEM package for LAMMPS: PFC local damping (doc/physics.md section 6).
    Per degree of freedom F <- F - alpha |F| sign(v), sign(0) = 0, and the same for the
    torque with omega. Unlike upstream fix damping/cundall, a disk at rest is not damped,
    and a second run or a restarted run continues exactly (setup reuses the last signs).

@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    ROCKDEM package for LAMMPS: load-ratio control for the axially compressed beam
-   (doc/lab-tests.md section 4; the reference's bm_adjust_wvel / bm_error_chk / bm_runbending).
+   (doc/lab-procedures.md section 4; the reference's bm_adjust_wvel / bm_error_chk / bm_runbending).
 
    The required axial stress sigma_req is the loading level: the bearing group gets the
    vertical force Fv_req = sigma_req h t / R, shared equally by its atoms. The named servo

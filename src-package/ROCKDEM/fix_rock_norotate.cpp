@@ -1,5 +1,5 @@
 /* ----------------------------------------------------------------------
-   ROCKDEM package for LAMMPS: fix rock/norotate (doc/model.md section 5, the reference's
+   ROCKDEM package for LAMMPS: fix rock/norotate (doc/physics.md section 5, the reference's
    "rotation suppressed" case). Zeroes the angular velocity and the torque of the group's
    disks at setup, after the forces of every step (post_force) and at the end of every step,
    so a disk never turns whatever fix or integrator comes after it: the bond rotation

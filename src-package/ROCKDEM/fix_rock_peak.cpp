@@ -1,5 +1,5 @@
 /* ----------------------------------------------------------------------
-   ROCKDEM package for LAMMPS: fix rock/peak (doc/lab-tests.md section 1). Every N steps (on the
+   ROCKDEM package for LAMMPS: fix rock/peak (doc/lab-procedures.md section 1). Every N steps (on the
    multiples of N, as fix print and fix ave/time write their rows) it evaluates equal-style
    variables and keeps the largest value of the first with the others at the same sample
    (physics/peak.h); with `until v_EVENT` the peak ends at the first sample, not itself a new

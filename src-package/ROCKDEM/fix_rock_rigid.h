@@ -15,7 +15,7 @@ FixStyle(rock/rigid,FixRockRigid);
 
 namespace LAMMPS_NS {
 
-// fix rigid/small whose body force and torque get PFC local damping (doc/model.md section 6:
+// fix rigid/small whose body force and torque get PFC local damping (doc/physics.md section 6:
 // "for a clump it acts on the body, not on member disks one by one")
 class FixRockRigid : public FixRigidSmall {
  public:

@@ -1,5 +1,5 @@
 /* ----------------------------------------------------------------------
-   ROCKDEM package for LAMMPS: critical time step (doc/model.md section 6).
+   ROCKDEM package for LAMMPS: critical time step (doc/physics.md section 6).
    For each free disk: kt = sum over its contacts and bonds of max(normal, shear) stiffness,
    kr = sum of bond rotational stiffness kn I plus the shear springs' lever-arm terms
    ks a^2; dt_b = min(sqrt(m/kt), sqrt(I/kr)) with the disc inertia I = m R^2 / 2.

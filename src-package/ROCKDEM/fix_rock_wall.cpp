@@ -1,5 +1,5 @@
 /* ----------------------------------------------------------------------
-   ROCKDEM package for LAMMPS: 2D polyline walls (doc/model.md sections 2 and 7).
+   ROCKDEM package for LAMMPS: 2D polyline walls (doc/physics.md sections 2 and 7).
 
    A wall is a polyline that translates: fixed, at a constant velocity (with an optional
    linear ramp), at a velocity given by equal-style variables, or servo-controlled on a

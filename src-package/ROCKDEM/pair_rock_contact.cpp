@@ -1,5 +1,5 @@
 /* ----------------------------------------------------------------------
-   ROCKDEM package for LAMMPS: 2D PFC linear contact (doc/model.md section 2).
+   ROCKDEM package for LAMMPS: 2D PFC linear contact (doc/physics.md section 2).
 
    Normal force Kn x overlap (compression only), incremental shear force limited by
    mu Fn, no viscous damping. Ball stiffnesses kn = 2 t Ec, ks = kn / (kn/ks) combine in

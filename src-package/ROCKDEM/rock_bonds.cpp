@@ -4,7 +4,7 @@
    rock/bonds group1 group2 btype gap G [clumps yes/no] [balance yes/no]
 
    Bonds every pair of disks (one in each group) whose surface gap r - R1 - R2 is below G
-   (doc/model.md section 9, step 5: "a small fraction of Rmin"), unless the two are already
+   (doc/physics.md section 9, step 5: "a small fraction of Rmin"), unless the two are already
    bonded or, with clumps yes (the default when atoms carry molecule IDs), belong to one
    clump (same molecule ID > 0). With balance yes (newton_bond on) a bond is stored on the disk
    from which it points into the upper half plane, not on the lower tag, so each disk stores

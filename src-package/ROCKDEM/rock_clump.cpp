@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    ROCKDEM package for LAMMPS: rigid clumps (or bonded clusters) of disks by stamping
-   (doc/model.md section 5; Cho, Martin & Sego 2007, FISH function cl_clpgen).
+   (doc/physics.md section 5; Cho, Martin & Sego 2007, FISH function cl_clpgen).
 
    A one-off setup command. All disks of the group are gathered on rank 0 and sorted by tag,
    the contact list (pairs closer than a gap tolerance) is walked in a seeded random order

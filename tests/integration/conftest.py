@@ -97,3 +97,12 @@ def captured(monkeypatch):
         return real(self, *a, **k)
     monkeypatch.setattr(matplotlib.figure.Figure, "savefig", keep)
     return figs
+
+
+def plots_of_run(run_dir, outdir, captured):
+    """`tools/rockdem plot` of a run folder writes its four figures, the crack map with the
+    specimen at the peak and at the end."""
+    from rockdem_tools import runplots
+    paths = runplots.plot_run(run_dir, outdir)
+    assert [p.name for p in paths] == list(runplots.FIGURES) and all(p.is_file() for p in paths)
+    assert len(captured[-1].axes) == 2

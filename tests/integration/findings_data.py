@@ -1,4 +1,4 @@
-"""Synthetic parametric.json for the findings page test: every trend as doc/targets.md states it."""
+"""Synthetic parametric.json for the findings page test: every trend as doc/parameter-sets.md states it."""
 def st(param, values, ratio, lat, sc, stt, seeds=3, extra=None):
     n=len(values)
     e={"parameter":param,"values":values,"seeds":seeds,"base":"ldb-parametric","width_mm":30,"height_mm":60,

@@ -1,4 +1,4 @@
-"""Axially compressed beam in four-point bending (inputs/beam.lmp, doc/lab-tests.md section 4): the
+"""Axially compressed beam in four-point bending (inputs/beam.lmp, doc/lab-procedures.md section 4): the
 built geometry, a small beam run to its stop rule on 1 and 2 ranks with every output, the load
 ratio held within 2 % of R until failure, bad input, and the analysis of rockdem_tools.beam."""
 import json
@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 import pytest
+
+from conftest import plots_of_run
 
 from rockdem_tools import beam, runner
 
@@ -180,11 +182,7 @@ def test_one_answer(run1):
 
 
 def test_plot_writes_the_four_figures(run1, tmp_path, captured):
-    from rockdem_tools import runplots
-    out, res = run1
-    paths = runplots.plot_run(out, tmp_path)
-    assert [p.name for p in paths] == list(runplots.FIGURES) and all(p.is_file() for p in paths)
-    assert len(captured[-1].axes) == 2     # the crack map at the peak and at the end
+    plots_of_run(run1[0], tmp_path, captured)
 
 
 def test_small_beam_on_two_ranks(run2):

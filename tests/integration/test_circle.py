@@ -1,4 +1,4 @@
-"""compute rock/circle: measurement circles (doc/model.md section 8).
+"""compute rock/circle: measurement circles (doc/physics.md section 8).
 
 - porosity of regular hexagonal and square packings (lens areas for the cut disks);
 - homogeneous state: a bonded hexagonal lattice in a periodic box under affine biaxial

@@ -1,4 +1,4 @@
-"""Clumps and clusters (doc/model.md section 5): rock/clump stamping, disc-correct mass properties
+"""Clumps and clusters (doc/physics.md section 5): rock/clump stamping, disc-correct mass properties
 through fix rigid/small's infile, identical clumps on 1 and 2 ranks, no bond inside a clump,
 intra-cluster bonds retyped, rotation suppression, and two bonded clumps breaking in bending
 at the closed-form moment."""

@@ -9,6 +9,8 @@ import math
 import numpy as np
 import pytest
 
+from conftest import plots_of_run
+
 from rockdem_tools import directshear as ds
 from rockdem_tools import io as rio
 from rockdem_tools import runner
@@ -200,11 +202,7 @@ def test_one_answer(run1):
 
 
 def test_plot_writes_the_four_figures(run1, tmp_path, captured):
-    from rockdem_tools import runplots
-    d, r = run1
-    paths = runplots.plot_run(d, tmp_path)
-    assert [p.name for p in paths] == list(runplots.FIGURES) and all(p.is_file() for p in paths)
-    assert len(captured[-1].axes) == 2     # the crack map at the peak and at the end
+    plots_of_run(run1[0], tmp_path, captured)
 
 
 def test_two_ranks(spec, run1, tmp_path):

@@ -1,5 +1,5 @@
-"""Citations of the model, lab-test and target pages (doc/model.md, doc/lab-tests.md,
-doc/targets.md) in every tracked file: none points outside the repository, each names a page
+"""Citations of the model, lab-test and parameter pages (doc/physics.md, doc/lab-procedures.md,
+doc/parameter-sets.md) in every tracked file: none points outside the repository, each names a page
 that exists under doc/, and every "PAGE section N" (also "sections N and M", "sections N-M",
 "PAGE §N") names a numbered section heading ("## N. ...") of that page. Findings of the
 parametric study ("targets.md findings 6 and 8", "Finding 7 (targets.md)") must be items of
@@ -11,8 +11,12 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-PAGES = ("model", "lab-tests", "targets")
+PAGES = ("physics", "lab-procedures", "parameter-sets")
 OUTSIDE = ("shared" + "/spec",)     # where the pages lived before they were ours
+# the file names of the specification the pages replace: a citation of one is of a file
+# that is not in the repository
+SPEC_NAMES = re.compile(r"(?<![\w-])(?:" + "|".join(("mo" + "del", "lab-" + "tests", "tar" + "gets")) +
+                        r")\.md(?!\w)")
 
 # a citation: an optional path prefix and one of the page names
 CITE = re.compile(r"(?<![\w./-])((?:\.{1,2}/)*(?:[\w.-]+/)*)(" + "|".join(PAGES) + r")\.md(?!\w)")
@@ -42,7 +46,7 @@ def sections(page_text):
 
 
 def findings(targets_text):
-    """The numbered items of the findings section of doc/targets.md."""
+    """The numbered items of the findings section of doc/parameter-sets.md."""
     m = re.search(r"^## \d+\. Findings.*?(?=^## |\Z)", targets_text, re.M | re.S)
     return {int(n) for n in re.findall(r"^(\d+)\. ", m.group(0), re.M)} if m else set()
 
@@ -89,6 +93,10 @@ def check(root):
         for bad in OUTSIDE:
             if bad in text:
                 problems.append(f"{name}: '{bad}' points outside the repository")
+        for m in SPEC_NAMES.finditer(text):
+            line = text.count("\n", 0, m.start()) + 1
+            problems.append(f"{name}:{line}: {m.group(0)} is the specification's file, not in "
+                            f"the repository: cite a page under doc/")
     n = 0
     for name, line, prefix, page, secs, finds in citations(root):
         n += 1
@@ -102,10 +110,10 @@ def check(root):
         if missing:
             problems.append(f"{where}: no section {missing} in doc/{page}.md")
         if finds:
-            known = findings(pages["targets"] or "") if page == "targets" else set()
+            known = findings(pages["parameter-sets"] or "") if page == "parameter-sets" else set()
             if sorted(set(finds) - known):
                 problems.append(f"{where}: no finding {sorted(set(finds) - known)} in "
-                                f"doc/targets.md")
+                                f"doc/parameter-sets.md")
     return problems, n
 
 
@@ -117,11 +125,11 @@ def test_numbers():
 
 
 def test_pages_keep_their_section_numbers():
-    for page, want in (("model", range(1, 10)), ("lab-tests", range(1, 6)),
-                       ("targets", range(1, 5))):
+    for page, want in (("physics", range(1, 10)), ("lab-procedures", range(1, 6)),
+                       ("parameter-sets", range(1, 5))):
         text = (ROOT / "doc" / f"{page}.md").read_text(encoding="utf-8")
         assert sections(text) == set(want), page
-    assert findings((ROOT / "doc" / "targets.md").read_text(encoding="utf-8")) == \
+    assert findings((ROOT / "doc" / "parameter-sets.md").read_text(encoding="utf-8")) == \
         set(range(1, 10))
 
 
@@ -137,21 +145,23 @@ def test_the_check_catches_bad_citations(tmp_path):
     (tmp_path / "doc").mkdir()
     for p in PAGES:
         (tmp_path / "doc" / f"{p}.md").write_text((ROOT / "doc" / f"{p}.md").read_text())
-    (tmp_path / "a.py").write_text("# see ../shared" + "/spec/model.md section 2\n"
-                                   "# doc/model.md\n# section 12\n"
-                                   "# doc/lab-tests.md sections 4-6\n"
-                                   "# Finding 11 (doc/targets.md)\n"
-                                   "# doc/model.md section 9, step 5; lab-tests.md §1, §5\n")
+    (tmp_path / "a.py").write_text("# see ../shared" + "/spec/physics.md section 2\n"
+                                   "# doc/physics.md\n# section 12\n"
+                                   "# doc/lab-procedures.md sections 4-6\n"
+                                   "# Finding 11 (doc/parameter-sets.md)\n"
+                                   "# doc/physics.md section 9, step 5; lab-procedures.md §1\n"
+                                   "# the old name: model.md section 2\n")
     subprocess.run(["git", "add", "-A"], cwd=tmp_path, check=True)
     problems, n = check(tmp_path)
     text = "\n".join(problems)
     assert n == 6 + sum(len(CITE.findall((ROOT / "doc" / f"{p}.md").read_text()))
                         for p in PAGES)
-    assert "points outside the repository" in text and "cite it as doc/model.md" in text
-    assert "no section [12] in doc/model.md" in text
-    assert "no section [6] in doc/lab-tests.md" in text
+    assert "points outside the repository" in text and "cite it as doc/physics.md" in text
+    assert "no section [12] in doc/physics.md" in text
+    assert "no section [6] in doc/lab-procedures.md" in text
     assert "no finding [11]" in text
-    assert len(problems) == 5, text
-    (tmp_path / "doc" / "lab-tests.md").unlink()
+    assert "model.md is the specification's file" in text
+    assert len(problems) == 6, text
+    (tmp_path / "doc" / "lab-procedures.md").unlink()
     problems, _ = check(tmp_path)
-    assert "doc/lab-tests.md does not exist" in "\n".join(problems)
+    assert "doc/lab-procedures.md does not exist" in "\n".join(problems)

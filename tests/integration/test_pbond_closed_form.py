@@ -1,4 +1,4 @@
-"""Two bonded disks under prescribed motion against the closed forms of doc/model.md section 3:
+"""Two bonded disks under prescribed motion against the closed forms of doc/physics.md section 3:
 break in pure tension at Fn = sigma_c 2 Rbar t, in pure shear at Fs = tau_c 2 Rbar t, in pure
 bending at |M| = (2/3) sigma_c Rbar^2 t / beta (each within 0.5 %, right mode); elastic
 F = kn A delta and M = kn I theta within 0.5 %."""

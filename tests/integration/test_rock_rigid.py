@@ -1,4 +1,4 @@
-"""fix rock/rigid: body-level local damping of rigid clumps (doc/model.md section 6)."""
+"""fix rock/rigid: body-level local damping of rigid clumps (doc/physics.md section 6)."""
 import math
 
 import pytest

@@ -182,7 +182,7 @@ def test_sweep_killed_and_resumed(lmp, tmp_path):
 
 def test_findings_page_verdicts(tmp_path):
     """The findings page judges each finding by its stated rule: synthetic results with every
-    trend of doc/targets.md are all reproduced; breaking one trend flips exactly that verdict."""
+    trend of doc/parameter-sets.md are all reproduced; breaking one trend flips exactly that verdict."""
     import copy
     from findings_data import PAR, st
     from rockdem_tools import findings

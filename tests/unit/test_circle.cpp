@@ -1,4 +1,4 @@
-// GoogleTest of the measurement-circle kernels (physics/circle.h), doc/model.md section 8
+// GoogleTest of the measurement-circle kernels (physics/circle.h), doc/physics.md section 8
 #include "physics/circle.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// GoogleTest of the LAMMPS-free linear contact kernel (physics/contact.h), doc/model.md section 2
+// GoogleTest of the LAMMPS-free linear contact kernel (physics/contact.h), doc/physics.md section 2
 #include "physics/contact.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// GoogleTest of the LAMMPS-free dynamics kernels (physics/dynamics.h), doc/model.md section 6
+// GoogleTest of the LAMMPS-free dynamics kernels (physics/dynamics.h), doc/physics.md section 6
 #include "physics/dynamics.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // GoogleTest of the LAMMPS-free parallel-bond kernel (physics/pbond.h)
-// Expected values are the closed forms of doc/model.md section 3 (Potyondy & Cundall 2004).
+// Expected values are the closed forms of doc/physics.md section 3 (Potyondy & Cundall 2004).
 #include "physics/pbond.h"
 
 #include <gtest/gtest.h>

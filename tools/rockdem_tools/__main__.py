@@ -317,7 +317,7 @@ def build_parser():
     cal.add_argument("--jaws", choices=("flat", "curved"), default="flat",
                      help="Brazilian platens: flat (the reference) or curved ISRM jaws")
     cal.add_argument("--clump-select", choices=("centre", "overlap"), default="centre",
-                     help="disks a clump stamp takes: centre inside it (doc/model.md) or overlapping it")
+                     help="disks a clump stamp takes: centre inside it (doc/physics.md) or overlapping it")
     cal.add_argument("--clump-order", choices=("random", "tag"), default="random",
                      help="order the stamps visit the contacts: a seeded random permutation "
                           "(default) or sorted atom-ID pairs")
@@ -434,7 +434,7 @@ def build_parser():
     ds.add_argument("--width", type=_pos_float, default=0.0508, help="specimen width W, m (0.0508)")
     ds.add_argument("--seed", type=int, default=1, help="seed (1)")
     ds.add_argument("--sigmas", default="0.001,0.1,0.5,1.0,1.5,1.85,2.1",
-                    help="normal stresses, MPa (doc/lab-tests.md section 3)")
+                    help="normal stresses, MPa (doc/lab-procedures.md section 3)")
     ds.add_argument("--speed", type=_pos_float, default=0.1, help="final lower-box speed, m/s")
     ds.add_argument("--ramp", type=int, default=1000, help="velocity ramp, steps (1000)")
     ds.add_argument("--platen", type=_pos_float, default=5e-3, help="platen thickness, m (0.005)")

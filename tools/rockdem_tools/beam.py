@@ -1,4 +1,4 @@
-"""Axially compressed beam in four-point bending (doc/lab-tests.md section 4): analysis of a run of
+"""Axially compressed beam in four-point bending (doc/lab-procedures.md section 4): analysis of a run of
 inputs/beam.lmp (its folder: beam.txt, cracks.txt, dump.particles, geometry.txt, log).
 
 Everything is compression positive, deflections positive downward (mm), stresses in MPa.
@@ -133,7 +133,7 @@ def calibrated_envelope(set_name, root=None):
             "file": os.path.relpath(path, root)}
 
 
-# doc/targets.md: onset-of-dilation loci reported by the reference, sigma1 = a sigma_c + b sigma3
+# doc/parameter-sets.md: onset-of-dilation loci reported by the reference, sigma1 = a sigma_c + b sigma3
 DILATION_LOCI = {"sulfaset-clumped": (0.5, 2.0), "ldb-clumped": (0.3, 1.6)}
 
 
@@ -377,7 +377,7 @@ def markdown(s):
         e = s["envelope"]
         lines += ["", f"Envelope drawn on the stress paths: Mohr-Coulomb c = {_fmt(e['c_MPa'])} "
                   f"MPa, phi = {_fmt(e['phi_deg'])} deg from {e['file']}; dilation locus of "
-                  "doc/targets.md sigma1 = a sigma_c + b sigma3 with sigma_c the calibrated "
+                  "doc/parameter-sets.md sigma1 = a sigma_c + b sigma3 with sigma_c the calibrated "
                   f"uniaxial strength {_fmt(e['sigma_c_MPa'])} MPa."]
     lines.append("")
     for k, v in s.get("figures", {}).items():

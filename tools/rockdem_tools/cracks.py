@@ -86,7 +86,7 @@ def summary(cracks, nbins=6):
 
 
 # ---------------------------------------------------------------------------------------
-# loading stages, per-stage roses, fracture sets (doc/lab-tests.md sections 3-4)
+# loading stages, per-stage roses, fracture sets (doc/lab-procedures.md sections 3-4)
 #
 # Step convention (the same as counts_vs_step): a crack logged at step s happened during the
 # step that ends at s, so the state sampled at step s already contains it. A stage is a
@@ -135,7 +135,7 @@ def stage_bounds(steps, stress, pre=DEFAULT_STAGE_PRE, post=DEFAULT_STAGE_POST,
       b2 = step of the first sample after kp with stress < level(post)
       b3 = step of the first sample at or after b2 with stress < level(residual) and, when
            `x` (e.g. the shear displacement) and `x_factor` are given, x >= x_factor x x[kp]
-           (the stop rule of doc/lab-tests.md section 3)
+           (the stop rule of doc/lab-procedures.md section 3)
       A = (steps[0], b1], B = (b1, b2], C = (b2, b3], D = (b3, steps[-1]]
     A boundary never reached is steps[-1] (the later stages are then empty; `reached` says
     which). Needs 0 < pre <= 1 and 0 < residual <= post <= 1. `overrides` {name: (lo, hi)}

@@ -1,4 +1,4 @@
-"""Direct shear box (doc/lab-tests.md section 3): driver and analysis.
+"""Direct shear box (doc/lab-procedures.md section 3): driver and analysis.
 
 `run_series` makes one specimen (inputs/genesis.lmp with a spare atom type for the platen's
 interface layer) and runs inputs/directshear.lmp on it for each normal stress; `analyse_run`
@@ -25,7 +25,7 @@ from . import ToolError
 from . import cracks as ck
 from . import io as rio
 
-# doc/lab-tests.md section 3 (Pa)
+# doc/lab-procedures.md section 3 (Pa)
 DEFAULT_SIGMAS = (1e3, 0.1e6, 0.5e6, 1.0e6, 1.5e6, 1.85e6, 2.1e6)
 # shear per chunk (the deck's chunk_um) for a series: the shear of the deck's 500-step chunk
 # on the 50.8 mm sulfaset-clumped box at 0.1 m/s when the platen does not set the time step

@@ -104,7 +104,7 @@ def friction_angle_from_slope(b):
 def hb_equivalent_mc(sigma_ci, m_b, sigma3_max, s=1.0, a=0.5):
     """(c, phi_deg): the Mohr-Coulomb line equivalent to the Hoek-Brown envelope over
     sigma_t < sigma3 < sigma3_max, by the closed forms of Hoek, Carranza-Torres and Corkum
-    (2002) that RocLab uses (doc/lab-tests.md section 1, "Envelope"), with
+    (2002) that RocLab uses (doc/lab-procedures.md section 1, "Envelope"), with
     sigma3n = sigma3_max/sigma_ci:
       k = 6 a m_b (s + m_b sigma3n)^(a-1)
       sin phi = k / (2 (1+a)(2+a) + k)

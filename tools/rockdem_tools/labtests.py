@@ -1,7 +1,7 @@
-"""Derived quantities of the laboratory tests (doc/lab-tests.md sections 1, 2): pure functions on
+"""Derived quantities of the laboratory tests (doc/lab-procedures.md sections 1, 2): pure functions on
 numpy arrays, no LAMMPS.
 
-Conventions (rock mechanics, doc/lab-tests.md): compression positive for stress and strain. The
+Conventions (rock mechanics, doc/lab-procedures.md): compression positive for stress and strain. The
 axial strain grows as the platens close; the lateral strain is negative when the specimen
 bulges; the 2D volumetric strain is axial + lateral. Stresses may be in any unit (the decks
 write MPa); results come back in the unit given.

@@ -1,5 +1,5 @@
 """Calibration report of a set of lab tests: derived values per test and per seed, ensemble
-mean +- sd next to the laboratory and reference-model values (doc/targets.md), envelope fits,
+mean +- sd next to the laboratory and reference-model values (doc/parameter-sets.md), envelope fits,
 plots (PNG), a Markdown report and a summary JSON (its keys are a results contract: keep them).
 
 A test record is a dict:
@@ -28,7 +28,7 @@ from . import envelope as env
 from . import labtests as lt
 from .progress import Progress, ThermoStream, format_duration    # noqa: F401 (re-exported)
 
-# doc/targets.md (laboratory and reference-model values)
+# doc/parameter-sets.md (laboratory and reference-model values)
 TARGETS = {
     "sulfaset-clumped": {
         "lab": {"sigma_c_MPa": 11.6, "sigma_c_MPa_sd": 1.0, "sigma_t_MPa": 2.6,
@@ -53,7 +53,7 @@ TARGETS = {
         "acceptance": {"sigma_c_MPa": ("abs", 1.0, "lab"),
                        "sigma_t_MPa": ("abs", 0.3, "lab"),
                        "E_GPa": ("abs", 0.5, "lab")},
-        "notes": "ensemble means against the laboratory mean +- sd of doc/targets.md",
+        "notes": "ensemble means against the laboratory mean +- sd of doc/parameter-sets.md",
     },
     "ldb-clumped": {
         "lab": {"sigma_c_MPa": 200.0, "sigma_t_MPa": 9.5, "phi_deg": 50.0,
@@ -257,7 +257,7 @@ def summarize(tests, meta=None, set_name=None, include_tension=False):
     "width_mm", "height_mm", "platen_speed_m_s", "sigma_c_MPa", "sigma_t_MPa", "E_GPa",
     "nu", "sigma_ci_MPa", "c_MPa", "phi_deg", "m_b", each statistic {"mean", "sd", "n",
     "values"}), plus per-confinement statistics, the pooled envelope, per-seed envelopes,
-    the comparison with doc/targets.md and the per-test derived values.
+    the comparison with doc/parameter-sets.md and the per-test derived values.
 
     meta: dict that may give disks, width_mm, height_mm, platen_speed_m_s,
     brazilian_speed_m_s, ... (else taken from the RESULT lines of the tests' logs).
@@ -367,7 +367,7 @@ def summarize(tests, meta=None, set_name=None, include_tension=False):
                        "strain_at_peak": stats(dv(ts, "strain_at_peak"))})
     s["per_confinement"] = levels
 
-    # comparison with doc/targets.md
+    # comparison with doc/parameter-sets.md
     tg = TARGETS.get(s["set"] or "")
     if tg:
         cmp_ = {}
@@ -508,7 +508,7 @@ def markdown(summary, figures=None, title=None, command=None, wall_s=None):
     L += _md_table(["quantity", "model", "laboratory", "reference model", "acceptance"],
                    comparison_rows(s))
     if s.get("targets", {}).get("notes"):
-        L += ["", f"Targets (doc/targets.md): {s['targets']['notes']}."]
+        L += ["", f"Targets (doc/parameter-sets.md): {s['targets']['notes']}."]
     L += ["", "## Every test", ""]
     rows = []
     for t in s["tests"]:

@@ -1,4 +1,4 @@
-/* ROCKDEM: LAMMPS-free kernels of the measurement circles (doc/model.md section 8).
+/* ROCKDEM: LAMMPS-free kernels of the measurement circles (doc/physics.md section 8).
    Used by compute rock/circle: the lens area of a disk partly inside a circle (porosity),
    the Love-Weber branch-force tensor and its porosity-corrected average stress, principal
    stresses and the angle of sigma1 of a 2x2 symmetric tensor, and the least-squares

@@ -1,4 +1,4 @@
-/* ROCKDEM: LAMMPS-free kernel of the PFC linear contact (doc/model.md section 2).
+/* ROCKDEM: LAMMPS-free kernel of the PFC linear contact (doc/physics.md section 2).
    Shared by disk-disk contacts (pair rock/contact) and disk-wall contacts. */
 
 #ifndef ROCKDEM_PHYSICS_CONTACT_H
@@ -64,7 +64,7 @@ inline bool contact_shear_update(const ContactLaw &c, double fn, double dus, dou
 // then sliding at it) dissipation + the spring's energy change = the work of the shear force
 // on the increment; the trial-state excess (fs_trial^2 - fs_new^2) / (2 ks) would count the
 // overshoot (fs_trial - fs_new)^2 / (2 ks) as well, which grows with violent sliding
-// (doc/model.md section 2; the energy balance of bench/stability.py).
+// (doc/physics.md section 2; the energy balance of bench/stability.py).
 inline double contact_slip_dissipation(const ContactLaw &c, double fs_trial, double fs_new)
 {
   if (c.ks <= 0.0) return 0.0;

@@ -1,4 +1,4 @@
-/* ROCKDEM: LAMMPS-free kernels for quasi-static dynamics (doc/model.md section 6):
+/* ROCKDEM: LAMMPS-free kernels for quasi-static dynamics (doc/physics.md section 6):
    local (non-viscous) damping and the critical time step of one body. */
 
 #ifndef ROCKDEM_PHYSICS_DYNAMICS_H

@@ -73,7 +73,7 @@ inline double pbond_tau(const PBondGeom &g, double fs) { return std::fabs(fs) / 
 
 enum class Failure : int { none = 0, tension = 1, shear = 2 };
 
-// failure test of doc/model.md section 3: tension first, then shear against the Mohr-Coulomb
+// failure test of doc/physics.md section 3: tension first, then shear against the Mohr-Coulomb
 // strength tau_c - sigma_avg tan(phi), sigma_avg = Fn / A (tension positive)
 inline Failure pbond_failure(const PBondGeom &g, const PBondParams &p, double sigc, double tauc,
                              double fn, double fs, double m)

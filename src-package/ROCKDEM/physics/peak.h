@@ -1,4 +1,4 @@
-/* ROCKDEM: LAMMPS-free kernel for the peak of a sampled record (doc/lab-tests.md section 1): the
+/* ROCKDEM: LAMMPS-free kernel for the peak of a sampled record (doc/lab-procedures.md section 1): the
    largest value and the companion values of the sample that holds it. The decks' stop rules
    and RESULT lines and the Python tools apply the same rule to the same rows of the time
    series, so a run has one answer. */

@@ -1,4 +1,4 @@
-/* ROCKDEM: LAMMPS-free kernels of 2D polyline walls (doc/model.md section 7): which parts of a
+/* ROCKDEM: LAMMPS-free kernels of 2D polyline walls (doc/physics.md section 7): which parts of a
    polyline a disk touches, and the PFC servo law. */
 
 #ifndef ROCKDEM_PHYSICS_WALL_H
