@@ -22,9 +22,9 @@
 #include "update.h"
 
 #include "physics/dynamics.h"
+#include "physics/interaction.h"
 #include "physics/random.h"
 #include "rock_args.h"
-#include "rock_force_visitor.h"
 
 #include <cmath>
 #include <cstring>
@@ -268,8 +268,6 @@ void BondRockPBond::compute(int eflag, int vflag)
     const double dx = x[j][0] - x[i][0];
     const double dy = x[j][1] - x[i][1];
     const double r = sqrt(dx * dx + dy * dy);
-    const double nx = dx / r, ny = dy / r;
-    const double tx = -ny, ty = nx;
     if (r > rmax_seen) rmax_seen = r;
 
     if (h[H_SIGC] == 0.0) {    // new bond: zero force at its current length
@@ -280,14 +278,13 @@ void BondRockPBond::compute(int eflag, int vflag)
 
     const double ri = radius[i], rj = radius[j];
     const ROCKDEM::PBondGeom g = ROCKDEM::pbond_geometry(tp.law, ri, rj);
-    // contact point on the line of centres, in the middle of the gap (PFC)
-    const double ai = ri + 0.5 * (r - ri - rj);
-    const double aj = r - ai;
+    const ROCKDEM::DiskPair p = ROCKDEM::bond_geometry(dx, dy, r, ri, rj);
+    const double nx = p.nx, ny = p.ny, tx = p.tx, ty = p.ty, ai = p.ai, aj = p.aj;
 
     ROCKDEM::PBondState s{h[H_D0], h[H_FS], h[H_M]};
     if (increment) {
-      const double vt = (v[j][0] - v[i][0]) * tx + (v[j][1] - v[i][1]) * ty -
-          omega[i][2] * ai - omega[j][2] * aj;
+      const double vt =
+          ROCKDEM::shear_velocity(p, v[i][0], v[i][1], omega[i][2], v[j][0], v[j][1], omega[j][2]);
       ROCKDEM::pbond_increment(s, g, vt * dt, (omega[j][2] - omega[i][2]) * dt);
       h[H_FS] = s.fs;
       h[H_M] = s.m;
@@ -443,27 +440,16 @@ double BondRockPBond::equilibrium_distance(int /*type*/)
 
 void BondRockPBond::add_stiffness(double **k)
 {
-  double **x = atom->x;
-  const double *radius = atom->radius;
-  int **bondlist = neighbor->bondlist;
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
-  for (int n = 0; n < neighbor->nbondlist; n++) {
-    const int type = bondlist[n][2];
-    if (type <= 0) continue;
-    const int i = bondlist[n][0], j = bondlist[n][1];
-    const double ri = radius[i], rj = radius[j];
-    const ROCKDEM::PBondGeom g = ROCKDEM::pbond_geometry(params[type].law, ri, rj);
-    const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
-    const double r = sqrt(dx * dx + dy * dy);
-    if (r <= 0.0) continue;
-    const double nx = dx / r, ny = dy / r;
-    const double ai = ri + 0.5 * (r - ri - rj), aj = r - ai;
-    const double kn = g.kn * g.area, ks = g.ks * g.area, kbend = g.kn * g.inertia;
-    if (newton_bond || i < nlocal) ROCKDEM::add_interaction_stiffness(k[i], kn, ks, nx, ny, ai, kbend);
-    if (newton_bond || j < nlocal)
-      ROCKDEM::add_interaction_stiffness(k[j], kn, ks, -nx, -ny, aj, kbend);
-  }
+  for_each_bond(
+      [&](int i, int j, const double *, const ROCKDEM::PBondGeom &g, const ROCKDEM::DiskPair &p) {
+        const double kn = g.kn * g.area, ks = g.ks * g.area, kbend = g.kn * g.inertia;
+        if (newton_bond || i < nlocal)
+          ROCKDEM::add_interaction_stiffness(k[i], kn, ks, p.nx, p.ny, p.ai, kbend);
+        if (newton_bond || j < nlocal)
+          ROCKDEM::add_interaction_stiffness(k[j], kn, ks, -p.nx, -p.ny, p.aj, kbend);
+      });
 }
 
 /* ----------------------------------------------------------------------
@@ -472,31 +458,54 @@ void BondRockPBond::add_stiffness(double **k)
 
 void BondRockPBond::visit_forces(RockForceVisitor &vis)
 {
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  for_each_bond(
+      [&](int i, int j, const double *h, const ROCKDEM::PBondGeom &g, const ROCKDEM::DiskPair &p) {
+        const double fn = ROCKDEM::pbond_normal_force(g, h[H_D0], p.r);
+        const double fjx = -fn * p.nx + h[H_FS] * p.tx, fjy = -fn * p.ny + h[H_FS] * p.ty;
+        const double cx = p.cx(x[i][0]), cy = p.cy(x[i][1]);
+        if (newton_bond || i < nlocal)
+          vis.interaction(RockInteraction::BOND, i, j, -fjx, -fjy, -h[H_M], cx, cy);
+        if (newton_bond || j < nlocal)
+          vis.interaction(RockInteraction::BOND, j, i, fjx, fjy, h[H_M], cx, cy);
+      });
+}
+
+/* ----------------------------------------------------------------------
+   each intact bond with its history once, i the lower tag: f(i, j, history, law, geometry)
+------------------------------------------------------------------------- */
+
+template <class F> void BondRockPBond::for_each_bond(F &&f)
+{
   if (!fix_history || !fix_history->bondstore) return;
   double **x = atom->x;
   const double *radius = atom->radius;
   const tagint *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
-  const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
   for (int n = 0; n < neighbor->nbondlist; n++) {
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     int i = bondlist[n][0], j = bondlist[n][1];
     if (tag[j] < tag[i]) std::swap(i, j);
     const double *h = fix_history->bondstore[n];
-    if (h[H_SIGC] == 0.0) continue;
+    if (h[H_SIGC] == 0.0) continue;    // not computed yet: no state
     const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
     const double r = sqrt(dx * dx + dy * dy);
-    const double nx = dx / r, ny = dy / r, tx = -ny, ty = nx;
+    if (r <= 0.0) continue;
     const ROCKDEM::PBondGeom g = ROCKDEM::pbond_geometry(params[type].law, radius[i], radius[j]);
-    const double ai = radius[i] + 0.5 * (r - radius[i] - radius[j]);
-    const double fn = ROCKDEM::pbond_normal_force(g, h[H_D0], r);
-    const double fjx = -fn * nx + h[H_FS] * tx, fjy = -fn * ny + h[H_FS] * ty;
-    const double cx = x[i][0] + ai * nx, cy = x[i][1] + ai * ny;
-    if (newton_bond || i < nlocal) vis.interaction(1, i, j, -fjx, -fjy, -h[H_M], cx, cy);
-    if (newton_bond || j < nlocal) vis.interaction(1, j, i, fjx, fjy, h[H_M], cx, cy);
+    f(i, j, h, g, ROCKDEM::bond_geometry(dx, dy, r, radius[i], radius[j]));
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *BondRockPBond::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, RockInteractions::EXTRACT) == 0) return interactions_handle();
+  return nullptr;
 }
 
 /* ---------------------------------------------------------------------- */

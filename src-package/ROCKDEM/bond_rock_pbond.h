@@ -14,12 +14,13 @@ BondStyle(rock/pbond,BondRockPBond);
 #include "bond.h"
 
 #include "physics/pbond.h"
+#include "rock_interactions.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class BondRockPBond : public Bond {
+class BondRockPBond : public Bond, public RockInteractions {
  public:
   // per-bond history: distance at creation, shear force, moment, strengths
   enum { H_D0, H_FS, H_M, H_SIGC, H_TAUC, NHISTORY };
@@ -36,13 +37,11 @@ class BondRockPBond : public Bond {
   void write_data(FILE *) override;
   double single(int, double, int, int, double &) override;
   double memory_usage() override;
+  void *extract(const char *, int &) override;
 
-  // add each intact bond's translational and rotational stiffness to its two atoms
-  // (owned and ghost), for the critical time step
-  // critical-step stiffness sums per atom (ROCKDEM::StiffnessSum layout)
-  void add_stiffness(double **k);
-  // report every intact bond's force and moment on each of its owned atoms (current state)
-  void visit_forces(class RockForceVisitor &v);
+  // RockInteractions: every intact bond, its stiffness and its current force and moment
+  void add_stiffness(double **k) override;
+  void visit_forces(RockForceVisitor &v) override;
 
  protected:
   struct TypeParams {
@@ -67,6 +66,7 @@ class BondRockPBond : public Bond {
   void remove_bond(int i, int j);
   void check_clump_bonds();
   int find_slot(int i, tagint partner) const;
+  template <class F> void for_each_bond(F &&f);
 };
 
 }    // namespace LAMMPS_NS

@@ -9,8 +9,8 @@
    area; the mean number of contacts and bonds per body; the least-squares velocity
    gradient of the bodies.
 
-   Forces come from the styles' visitors (rock_force_visitor.h): pair rock/contact, bond
-   rock/pbond and every fix that is a RockForceSource (fix rock/wall). Each interaction is
+   Forces come from the styles that report interactions (rock_interactions.h): pair
+   rock/contact, bond rock/pbond and fix rock/wall. Each interaction is
    accumulated on its atom (owned or ghost) as the branch-force product from the atom's
    centre, its net force and a count; a reverse communication brings the ghosts' shares
    home. A body is a free disk or a clump (a set of atoms with one centroid): a clump sums
@@ -22,7 +22,6 @@
 #include "compute_rock_circle.h"
 
 #include "atom.h"
-#include "bond_rock_pbond.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -31,13 +30,13 @@
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
-#include "pair_rock_contact.h"
+#include "pair.h"
 #include "update.h"
 
 #include "physics/circle.h"
+#include "physics/interaction.h"
 #include "rock_args.h"
-#include "rock_force_source.h"
-#include "rock_force_visitor.h"
+#include "rock_clump_bodies.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,7 +55,7 @@ constexpr int NBUF = S_GRAD + ROCKDEM::GradientSums::NSUM;
 class CircleVisitor : public RockForceVisitor {
  public:
   explicit CircleVisitor(ComputeRockCircle *c) : compute(c) {}
-  void interaction(int kind, int i, int j, double fx, double fy, double, double cx,
+  void interaction(RockInteraction kind, int i, int j, double fx, double fy, double, double cx,
                    double cy) override
   {
     compute->accumulate(kind, i, j, fx, fy, cx, cy);
@@ -103,8 +102,8 @@ void ComputeRockCircle::minimum_image(double &dx, double &dy, double *dv) const
 ------------------------------------------------------------------------- */
 
 ComputeRockCircle::ComputeRockCircle(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), bodystyle(BODY_AUTO), thickness(-1.0), tvalue(1.0), pair(nullptr),
-    bond(nullptr), clumpbits(0), nmax(0), acc(nullptr), body(nullptr)
+    Compute(lmp, narg, arg), bodystyle(BODY_AUTO), thickness(-1.0), tvalue(1.0), clumpbits(0),
+    nmax(0), acc(nullptr), body(nullptr)
 {
   if (domain->dimension != 2)
     error->all(FLERR, "Compute rock/circle requires a 2d simulation (dimension 2)");
@@ -195,30 +194,30 @@ void ComputeRockCircle::init()
                  id, n + 1, c.x, c.y, c.r, domain->boxlo[0], domain->boxhi[0], domain->boxlo[1],
                  domain->boxhi[1]);
   }
-  pair = dynamic_cast<PairRockContact *>(force->pair_match("rock/contact", 1));
-  bond = dynamic_cast<BondRockPBond *>(force->bond_match("rock/pbond"));
+  sources = find_rock_interactions(lmp);
+  Pair *pair = force->pair_match("rock/contact", 1);
+  int dim = 0;
+  const auto *pthick = pair ? static_cast<const double *>(pair->extract("thickness", dim))
+                            : nullptr;
   if (thickness > 0.0)
     tvalue = thickness;
   else
-    tvalue = pair ? pair->thickness : 1.0;
+    tvalue = pthick ? *pthick : 1.0;
 
-  // wall forces: fixes that implement RockForceSource (fix rock/wall is meant to); a rock/wall
-  // fix that does not would silently drop its forces, so say so
-  sources.clear();
+  // a rock/wall fix that did not report its forces would silently drop them: say so
   clumpbits = 0;
   for (const auto &ifix : modify->get_fix_list()) {
-    auto src = dynamic_cast<RockForceSource *>(ifix);
-    if (src)
-      sources.push_back(src);
-    else if (utils::strmatch(ifix->style, "^rock/wall") && comm->me == 0)
+    int d = 0;
+    if (!ifix->extract(RockInteractions::EXTRACT, d) &&
+        utils::strmatch(ifix->style, "^rock/wall") && comm->me == 0)
       error->warning(FLERR,
-                     "Compute rock/circle {}: fix {} ({}) does not report its forces "
-                     "(RockForceSource): its wall forces are left out of the circle stress",
+                     "Compute rock/circle {}: fix {} ({}) does not report its forces: its wall "
+                     "forces are left out of the circle stress",
                      id, ifix->id, ifix->style);
     if (ifix->rigid_flag) clumpbits |= ifix->groupbit;
   }
   if (bodystyle == BODY_AUTO && !atom->molecule_flag) clumpbits = 0;
-  if (!pair && !bond && sources.empty() && comm->me == 0)
+  if (sources.empty() && comm->me == 0)
     error->warning(FLERR,
                    "Compute rock/circle {}: no pair rock/contact, bond rock/pbond or force-"
                    "reporting fix: the circle stress is zero",
@@ -257,8 +256,8 @@ void ComputeRockCircle::assign_bodies()
    one interaction's force (fx, fy) on atom i at (cx, cy); partner j (atom index or -1)
 ------------------------------------------------------------------------- */
 
-void ComputeRockCircle::accumulate(int kind, int i, int j, double fx, double fy, double cx,
-                                   double cy)
+void ComputeRockCircle::accumulate(RockInteraction kind, int i, int j, double fx, double fy,
+                                   double cx, double cy)
 {
   // inside one clump: not an external force of the body (rigid fixes exclude these anyway)
   if (j >= 0 && body[i] != 0 && body[i] == body[j]) return;
@@ -269,52 +268,11 @@ void ComputeRockCircle::accumulate(int kind, int i, int j, double fx, double fy,
   a[A_FY] += fy;
   // a bonded pair whose disks also touch is one interaction (PFC's bond sits on the
   // contact): the contact counted it already. The test is the one the pair style uses.
-  if (kind == 1 && pair && j >= 0) {
+  if (kind == RockInteraction::BOND && sources.contacts && j >= 0) {
     const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
-    const double radsum = atom->radius[i] + atom->radius[j];
-    if (dx * dx + dy * dy < radsum * radsum) return;
+    if (ROCKDEM::disks_touch(dx * dx + dy * dy, atom->radius[i], atom->radius[j])) return;
   }
   a[A_COUNT] += 1.0;
-}
-
-/* ----------------------------------------------------------------------
-   centroid (mass weighted, unwrapped), velocity and first member of each clump
-------------------------------------------------------------------------- */
-
-void ComputeRockCircle::clump_properties(tagint maxmol)
-{
-  const size_t n = (size_t) maxmol + 1;
-  clump_sum.assign(5 * n, 0.0);
-  clump_geom.assign(4 * n, 0.0);
-  clump_first.assign(n, std::numeric_limits<tagint>::max());
-  std::vector<double> sum(5 * n, 0.0);
-  std::vector<tagint> first(n, std::numeric_limits<tagint>::max());
-
-  double **x = atom->x;
-  double **v = atom->v;
-  const double *rmass = atom->rmass;
-  const imageint *image = atom->image;
-  const tagint *tag = atom->tag;
-  const int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit) || body[i] == 0) continue;
-    const size_t m = (size_t) body[i];
-    double xu[3];
-    domain->unmap(x[i], image[i], xu);
-    sum[5 * m] += rmass[i];
-    sum[5 * m + 1] += rmass[i] * xu[0];
-    sum[5 * m + 2] += rmass[i] * xu[1];
-    sum[5 * m + 3] += rmass[i] * v[i][0];
-    sum[5 * m + 4] += rmass[i] * v[i][1];
-    first[m] = std::min(first[m], tag[i]);
-  }
-  MPI_Allreduce(sum.data(), clump_sum.data(), (int) (5 * n), MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(first.data(), clump_first.data(), (int) n, MPI_LMP_TAGINT, MPI_MIN, world);
-  for (size_t m = 0; m < n; m++) {
-    const double mass = clump_sum[5 * m];
-    if (mass <= 0.0) continue;
-    for (int k = 0; k < 4; k++) clump_geom[4 * m + k] = clump_sum[5 * m + 1 + k] / mass;
-  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -331,16 +289,17 @@ void ComputeRockCircle::compute_array()
     for (int k = 0; k < NACC; k++) acc[i][k] = 0.0;
 
   CircleVisitor vis(this);
-  if (pair && pair->list) pair->visit_forces(vis);
-  if (bond) bond->visit_forces(vis);
-  for (auto src : sources) src->visit_forces(vis);
+  sources.each([&](RockInteractions &src) {
+    src.visit_forces(vis);
+  });
   // with newton on, shares of ghost atoms go home; with it off ghosts hold nothing
   if (force->newton) comm->reverse_comm(this);
 
   tagint maxmol = 0, mymax = 0;
   for (int i = 0; i < nlocal; i++) mymax = std::max(mymax, body[i]);
   MPI_Allreduce(&mymax, &maxmol, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-  if (maxmol > 0) clump_properties(maxmol);
+  // centroid, velocity and first member of each clump
+  if (maxmol > 0) clumps = ROCKDEM_LMP::clump_centroids(lmp, body, maxmol, groupbit, 0);
 
   const int nc = (int) circles.size();
   std::vector<double> mine(nc * NBUF, 0.0), all(nc * NBUF, 0.0);
@@ -372,15 +331,14 @@ void ComputeRockCircle::compute_array()
     bool counts_body = true;
     if (body[i] != 0) {
       const size_t m = (size_t) body[i];
-      const double *g = &clump_geom[4 * m];
       double xu[3];
       domain->unmap(x[i], image[i], xu);
-      xp[0] = g[0];
-      xp[1] = g[1];
-      vp[0] = g[2];
-      vp[1] = g[3];
+      xp[0] = clumps.xc[m];
+      xp[1] = clumps.yc[m];
+      vp[0] = clumps.vx[m];
+      vp[1] = clumps.vy[m];
       ROCKDEM::branch_add(shift, xu[0] - xp[0], xu[1] - xp[1], acc[i][A_FX], acc[i][A_FY]);
-      counts_body = tag[i] == clump_first[m];
+      counts_body = tag[i] == clumps.first[m];
     }
 
     for (int c = 0; c < nc; c++) {
@@ -460,6 +418,5 @@ void ComputeRockCircle::unpack_reverse_comm(int n, int *list, double *buf)
 double ComputeRockCircle::memory_usage()
 {
   return (double) nmax * (NACC * sizeof(double) + sizeof(tagint)) +
-      (double) (clump_sum.size() + clump_geom.size()) * sizeof(double) +
-      (double) clump_first.size() * sizeof(tagint);
+      (double) clumps.size() * (6 * sizeof(double) + sizeof(tagint));
 }

@@ -12,6 +12,8 @@ ComputeStyle(rock/circle,ComputeRockCircle);
 #define LMP_COMPUTE_ROCK_CIRCLE_H
 
 #include "compute.h"
+#include "rock_clump_bodies.h"
+#include "rock_interactions.h"
 
 #include <vector>
 
@@ -50,7 +52,7 @@ class ComputeRockCircle : public Compute {
   double memory_usage() override;
 
   // called by the force visitor (public for it; not an interface for others)
-  void accumulate(int kind, int i, int j, double fx, double fy, double cx, double cy);
+  void accumulate(RockInteraction kind, int i, int j, double fx, double fy, double cx, double cy);
 
  private:
   struct Circle {
@@ -61,9 +63,7 @@ class ComputeRockCircle : public Compute {
   double thickness;    // < 0: from pair rock/contact (or 1)
   double tvalue;       // thickness in use
 
-  class PairRockContact *pair;
-  class BondRockPBond *bond;
-  std::vector<class RockForceSource *> sources;    // fixes that report forces (walls)
+  RockInteractionSources sources;                  // the styles that report their forces
   int clumpbits;                                   // groupbits of the rigid fixes (auto)
 
   int nmax;
@@ -71,14 +71,11 @@ class ComputeRockCircle : public Compute {
   tagint *body;    // per atom (owned + ghost): 0 free disk, else clump molecule ID
 
   // per clump (index = molecule ID), filled at each evaluation
-  std::vector<double> clump_sum;      // m, m xu, m yu, m vx, m vy per molecule
-  std::vector<double> clump_geom;     // centroid x, y, velocity x, y
-  std::vector<tagint> clump_first;    // smallest member tag (counts the body once)
+  ROCKDEM_LMP::ClumpCentroids clumps;    // per clump: centroid, velocity, first member
 
   void grow();
   void minimum_image(double &dx, double &dy, double *dv) const;
   void assign_bodies();
-  void clump_properties(tagint maxmol);
 };
 
 }    // namespace LAMMPS_NS

@@ -13,10 +13,8 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_rock_timestep.h"
-#include "fix_rock_wall.h"
 
 #include "atom.h"
-#include "bond_rock_pbond.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -25,10 +23,12 @@
 #include "modify.h"
 #include "neighbor.h"
 #include "output.h"
-#include "pair_rock_contact.h"
+#include "pair.h"
 #include "update.h"
 
+#include "physics/clump.h"
 #include "physics/dynamics.h"
+#include "rock_clump_bodies.h"
 
 #include <cmath>
 #include <cstring>
@@ -45,7 +45,7 @@ using namespace FixConst;
 
 FixRockTimestep::FixRockTimestep(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), safety(0.8), dt_crit(0.0), every(0), check(1), action(ERROR),
-    warned_crit(0), nmax(0), k(nullptr), nbodies(0), pair(nullptr), bond(nullptr)
+    warned_crit(0), nmax(0), k(nullptr), nbodies(0)
 {
   scalar_flag = 1;
   vector_flag = 1;
@@ -114,9 +114,8 @@ void FixRockTimestep::init()
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix rock/timestep requires atom attributes radius and rmass");
-  pair = dynamic_cast<PairRockContact *>(force->pair_match("rock/contact", 1));
-  bond = dynamic_cast<BondRockPBond *>(force->bond_match("rock/pbond"));
-  if (!pair && !bond)
+  sources = find_rock_interactions(lmp);
+  if (!sources.contacts && !sources.bonds)
     error->all(FLERR, "Fix rock/timestep needs pair_style rock/contact or bond_style rock/pbond");
   // every warning that applies is given in every run
   warned_crit = 0;
@@ -229,11 +228,10 @@ void FixRockTimestep::evaluate(bool report)
   }
   for (int i = 0; i < nall; i++)
     for (int m = 0; m < ROCKDEM::K_NUM; m++) k[i][m] = 0.0;
-  if (pair) pair->add_stiffness(k);
-  if (bond) bond->add_stiffness(k);
-  // walls are springs too (rock/wall's kn is often 2 Ec): a disk pressed on one is stiffer
-  for (const auto &ifix : modify->get_fix_list())
-    if (auto wall = dynamic_cast<FixRockWall *>(ifix)) wall->add_stiffness(k);
+  // contacts, bonds and walls (rock/wall's kn is often 2 Ec: a disk pressed on one is stiffer)
+  sources.each([&](RockInteractions &src) {
+    src.add_stiffness(k);
+  });
   comm->reverse_comm(this);
 
   // atoms of rigid-body fixes with a molecule ID are clump members: timed as bodies
@@ -343,30 +341,20 @@ double FixRockTimestep::clumps_critical_dt(int clumpbits)
   if (maxmol <= 0) return std::numeric_limits<double>::infinity();
   const size_t n = (size_t) maxmol + 1;
 
-  // pass 1: mass, first moments (unwrapped), members in the group
-  std::vector<double> loc(4 * n, 0.0), sum(4 * n, 0.0);
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & clumpbits) || mol[i] <= 0) continue;
-    const size_t m = (size_t) mol[i];
-    double xu[3];
-    domain->unmap(x[i], image[i], xu);
-    loc[4 * m] += rmass[i];
-    loc[4 * m + 1] += rmass[i] * xu[0];
-    loc[4 * m + 2] += rmass[i] * xu[1];
-    if (mask[i] & groupbit) loc[4 * m + 3] += 1.0;
-  }
-  MPI_Allreduce(loc.data(), sum.data(), (int) (4 * n), MPI_DOUBLE, MPI_SUM, world);
+  // mass and centroid (unwrapped) of each clump, its members in the group
+  const ROCKDEM_LMP::ClumpCentroids c =
+      ROCKDEM_LMP::clump_centroids(lmp, mol, maxmol, clumpbits, groupbit);
 
-  // pass 2: inertia about the centroid, kt, kr about the centroid
+  // inertia about the centroid, kt, kr about the centroid
   std::vector<double> loc2(3 * n, 0.0), sum2(3 * n, 0.0);
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & clumpbits) || mol[i] <= 0) continue;
     const size_t m = (size_t) mol[i];
     double xu[3];
     domain->unmap(x[i], image[i], xu);
-    const double dx = xu[0] - sum[4 * m + 1] / sum[4 * m];
-    const double dy = xu[1] - sum[4 * m + 2] / sum[4 * m];
-    loc2[3 * m] += rmass[i] * (0.5 * radius[i] * radius[i] + dx * dx + dy * dy);
+    const double dx = xu[0] - c.xc[m];
+    const double dy = xu[1] - c.yc[m];
+    loc2[3 * m] += ROCKDEM::disc_member_izz(rmass[i], radius[i], dx, dy);
     loc2[3 * m + 1] += k[i][ROCKDEM::K_T];
     loc2[3 * m + 2] += ROCKDEM::rotational_stiffness_about(k[i], dx, dy);
   }
@@ -374,11 +362,11 @@ double FixRockTimestep::clumps_critical_dt(int clumpbits)
 
   double dtmin = std::numeric_limits<double>::infinity();
   for (size_t m = 1; m < n; m++) {
-    if (sum[4 * m] <= 0.0) continue;
+    if (c.mass[m] <= 0.0) continue;
     nbodies++;
-    if (sum[4 * m + 3] <= 0.0) continue;
-    dtmin = std::fmin(dtmin, ROCKDEM::body_critical_dt(sum[4 * m], sum2[3 * m], sum2[3 * m + 1],
-                                                       sum2[3 * m + 2]));
+    if (c.counted[m] <= 0.0) continue;
+    dtmin = std::fmin(
+        dtmin, ROCKDEM::body_critical_dt(c.mass[m], sum2[3 * m], sum2[3 * m + 1], sum2[3 * m + 2]));
   }
   return dtmin;
 }

@@ -12,6 +12,7 @@ FixStyle(rock/timestep,FixRockTimestep);
 #define LMP_FIX_ROCK_TIMESTEP_H
 
 #include "fix.h"
+#include "rock_interactions.h"
 
 namespace LAMMPS_NS {
 
@@ -40,8 +41,7 @@ class FixRockTimestep : public Fix {
   int nmax;
   double **k;    // per atom: ROCKDEM::StiffnessSum sums of its contacts and bonds
   int nbodies;   // rigid clumps in the last evaluation
-  class PairRockContact *pair;
-  class BondRockPBond *bond;
+  RockInteractionSources sources;    // the styles that report their stiffness
 
   void evaluate(bool report);
   void check_disks();

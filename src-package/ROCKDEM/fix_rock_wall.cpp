@@ -21,14 +21,14 @@
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
-#include "pair_rock_contact.h"
+#include "pair.h"
 #include "update.h"
 #include "variable.h"
 
 #include "physics/contact.h"
+#include "physics/interaction.h"
 #include "physics/wall.h"
 #include "rock_args.h"
-#include "rock_force_visitor.h"
 
 #include <cmath>
 #include <cstring>
@@ -54,13 +54,11 @@ static bool is_number(const char *s)
 
 FixRockWall::FixRockWall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), mode(FIXED), x0(0.0), y0(0.0), total_length(0.0), thickness(-1.0),
-    stress_length(-1.0), length_var_index(-1),
-    kn_wall(-1.0), ks_wall(-1.0), mu_wall(-1.0), ramp_steps(0), ramp_start(-1), xvar_index(-1),
-    yvar_index(-1), servo_target(0.0), servo_alpha(0.5), servo_vmax(-1.0), servo_var_index(-1),
-    servo_every(1), pair(nullptr), slot_feature(nullptr), slot_fs(nullptr),
-    ncontact_atom(nullptr), nmax_atom(0), gain_kn_sum(0.0), gain_nc(0), gain_step(-1),
-    reduced_step(-1),
-    work_total(0.0)
+    stress_length(-1.0), length_var_index(-1), kn_wall(-1.0), ks_wall(-1.0), mu_wall(-1.0),
+    ramp_steps(0), ramp_start(-1), xvar_index(-1), yvar_index(-1), servo_target(0.0),
+    servo_alpha(0.5), servo_vmax(-1.0), servo_var_index(-1), servo_every(1), slot_feature(nullptr),
+    slot_fs(nullptr), ncontact_atom(nullptr), nmax_atom(0), gain_kn_sum(0.0), gain_nc(0),
+    gain_step(-1), reduced_step(-1), work_total(0.0)
 {
   vector_flag = 1;
   size_vector = NVECTOR;
@@ -80,6 +78,22 @@ FixRockWall::FixRockWall(LAMMPS *lmp, int narg, char **arg) :
   for (double &v : local) v = 0.0;
   for (double &v : reduced) v = 0.0;
 
+  parse_args(narg, arg);
+  x0 = xv[0];
+  y0 = yv[0];
+
+  FixRockWall::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+/* ----------------------------------------------------------------------
+   the keywords: wall law, polyline, motion mode, stress length, inward direction
+------------------------------------------------------------------------- */
+
+void FixRockWall::parse_args(int narg, char **arg)
+{
   bool have_points = false, have_servo_sigma = false, have_inward = false;
   int iarg = 3;
   auto need = [&](int n, const char *what) {
@@ -138,34 +152,7 @@ FixRockWall::FixRockWall(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(kw, "servo") == 0) {
       mode = SERVO;
       iarg++;
-      while (iarg < narg) {
-        const char *s = arg[iarg];
-        if (strcmp(s, "sigma") == 0) {
-          if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/wall servo sigma", error);
-          if (utils::strmatch(arg[iarg + 1], "^v_"))
-            servo_var = arg[iarg + 1] + 2;
-          else
-            servo_target = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
-          have_servo_sigma = true;
-        } else if (strcmp(s, "alpha") == 0) {
-          if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/wall servo alpha", error);
-          servo_alpha = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
-          if (servo_alpha <= 0.0 || servo_alpha > 1.0)
-            error->all(FLERR, "Fix rock/wall servo: alpha must be in (0, 1], got {}", servo_alpha);
-        } else if (strcmp(s, "vmax") == 0) {
-          if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/wall servo vmax", error);
-          servo_vmax = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
-          if (servo_vmax <= 0.0)
-            error->all(FLERR, "Fix rock/wall servo: vmax must be > 0, got {}", servo_vmax);
-        } else if (strcmp(s, "every") == 0) {
-          if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/wall servo every", error);
-          servo_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-          if (servo_every <= 0)
-            error->all(FLERR, "Fix rock/wall servo: every must be >= 1, got {}", servo_every);
-        } else
-          break;
-        iarg += 2;
-      }
+      parse_servo(iarg, narg, arg, have_servo_sigma);
     } else if (strcmp(kw, "length") == 0) {
       need(2, kw);
       if (utils::strmatch(arg[iarg + 1], "^v_")) {
@@ -213,13 +200,42 @@ FixRockWall::FixRockWall(LAMMPS *lmp, int narg, char **arg) :
     inward[0] = -ey / len;
     inward[1] = ex / len;
   }
-  x0 = xv[0];
-  y0 = yv[0];
+}
 
-  FixRockWall::grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+/* ----------------------------------------------------------------------
+   servo sigma S alpha A vmax V [every N]: the sub-keywords after 'servo'
+------------------------------------------------------------------------- */
+
+void FixRockWall::parse_servo(int &iarg, int narg, char **arg, bool &have_sigma)
+{
+  while (iarg < narg) {
+    const char *s = arg[iarg];
+    if (strcmp(s, "sigma") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/wall servo sigma", error);
+      if (utils::strmatch(arg[iarg + 1], "^v_"))
+        servo_var = arg[iarg + 1] + 2;
+      else
+        servo_target = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
+      have_sigma = true;
+    } else if (strcmp(s, "alpha") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/wall servo alpha", error);
+      servo_alpha = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
+      if (servo_alpha <= 0.0 || servo_alpha > 1.0)
+        error->all(FLERR, "Fix rock/wall servo: alpha must be in (0, 1], got {}", servo_alpha);
+    } else if (strcmp(s, "vmax") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/wall servo vmax", error);
+      servo_vmax = ROCKDEM_LMP::numeric(FLERR, arg[iarg + 1], lmp, "Fix rock/wall");
+      if (servo_vmax <= 0.0)
+        error->all(FLERR, "Fix rock/wall servo: vmax must be > 0, got {}", servo_vmax);
+    } else if (strcmp(s, "every") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rock/wall servo every", error);
+      servo_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (servo_every <= 0)
+        error->all(FLERR, "Fix rock/wall servo: every must be >= 1, got {}", servo_every);
+    } else
+      break;
+    iarg += 2;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -272,16 +288,20 @@ void FixRockWall::init()
     error->all(FLERR, "Fix rock/wall requires a 2d simulation (dimension 2)");
   if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix rock/wall requires atom attributes radius, omega and torque");
-  pair = dynamic_cast<PairRockContact *>(force->pair_match("rock/contact", 1));
-  if (thickness < 0.0) thickness = pair ? pair->thickness : 1.0;
-
   // contact law per disk type: ball stiffness (pair rock/contact) in series with the wall's
-  law.assign(atom->ntypes + 1, Law{kn_wall, ks_wall, mu_wall});
+  Pair *pair = force->pair_match("rock/contact", 1);
+  int dim = 0;
+  const auto *pthick = pair ? static_cast<const double *>(pair->extract("thickness", dim))
+                            : nullptr;
+  const auto *balls = pair ? static_cast<const ROCKDEM::Ball *>(pair->extract("rock/balls", dim))
+                           : nullptr;
+  if (thickness < 0.0) thickness = pthick ? *pthick : 1.0;
+  law.assign(atom->ntypes + 1, ROCKDEM::ContactLaw{kn_wall, ks_wall, mu_wall});
   for (int t = 1; t <= atom->ntypes; t++) {
-    double knb, ksb, mub;
-    if (pair && pair->ball(t, knb, ksb, mub))
-      law[t] = Law{ROCKDEM::series(knb, kn_wall), ROCKDEM::series(ksb, ks_wall),
-                   std::min(mub, mu_wall)};
+    if (!pthick || !balls || balls[t].emod <= 0.0) continue;
+    const ROCKDEM::ContactLaw b = ROCKDEM::ball_springs(*pthick, balls[t]);
+    law[t] = ROCKDEM::ContactLaw{ROCKDEM::series(b.kn, kn_wall), ROCKDEM::series(b.ks, ks_wall),
+                                 std::min(b.mu, mu_wall)};
   }
 
   if (mode == VARIABLE) {
@@ -365,9 +385,8 @@ void FixRockWall::post_force(int)
       servo_target = input->variable->compute_equal(servo_var_index);
       modify->addstep_compute(update->ntimestep + 1);
     }
-    double kn_empty = kn_wall;
-    double knb, ksb, mub;
-    if (pair && pair->ball(1, knb, ksb, mub)) kn_empty = ROCKDEM::series(knb, kn_wall);
+    // an empty wall's gain: one contact with a disk of type 1
+    const double kn_empty = law.size() > 1 ? law[1].kn : kn_wall;
     const double sigma = normal_stress(reduced);
     double len = stress_length > 0.0 ? stress_length : total_length;
     if (length_var_index >= 0) len = input->variable->compute_equal(length_var_index);
@@ -419,8 +438,7 @@ void FixRockWall::compute_contacts(bool apply, RockForceVisitor *vis)
         for (int k = 0; k < MAXC; k++) feat[k] = -1.0, fsl[k] = 0.0;
       continue;
     }
-    const Law &c = law[type[i]];
-    const ROCKDEM::ContactLaw cl{c.kn, c.ks, c.mu};
+    const ROCKDEM::ContactLaw &c = law[type[i]];
     double newfeat[MAXC], newfs[MAXC];
     bool used[MAXC] = {false, false, false, false};
     for (int m = 0; m < nt; m++) {
@@ -439,14 +457,14 @@ void FixRockWall::compute_contacts(bool apply, RockForceVisitor *vis)
       }
       const double nx = touch[m].nx, ny = touch[m].ny;
       const double tx = -ny, ty = nx;
-      const double overlap = radius[i] - touch[m].dist;
-      const double a = radius[i] - 0.5 * overlap;    // centre to contact point
-      const double fn = ROCKDEM::contact_normal_force(cl, overlap);
+      const ROCKDEM::WallPoint w = ROCKDEM::wall_point(radius[i], touch[m].dist);
+      const double a = w.a;    // centre to contact point
+      const double fn = ROCKDEM::contact_normal_force(c, w.overlap);
       if (apply) {
         double dus = 0.0;
         if (increment)
           dus = ((v[i][0] - vel[0]) * tx + (v[i][1] - vel[1]) * ty - a * omega[i][2]) * dt;
-        ROCKDEM::contact_shear_update(cl, fn, dus, fs);
+        ROCKDEM::contact_shear_update(c, fn, dus, fs);
       }
       newfeat[m] = fe;
       newfs[m] = fs;
@@ -461,7 +479,8 @@ void FixRockWall::compute_contacts(bool apply, RockForceVisitor *vis)
         local[S_NC] += 1.0;
         if (increment) local[S_WORK] += (fx * vel[0] + fy * vel[1]) * dt;
       } else if (vis) {
-        vis->interaction(2, i, -1, fx, fy, 0.0, x[i][0] - a * nx, x[i][1] - a * ny);
+        vis->interaction(RockInteraction::WALL, i, -1, fx, fy, 0.0, x[i][0] - a * nx,
+                         x[i][1] - a * ny);
       }
     }
     if (apply) {
@@ -479,6 +498,15 @@ void FixRockWall::compute_contacts(bool apply, RockForceVisitor *vis)
 void FixRockWall::visit_forces(RockForceVisitor &vis)
 {
   compute_contacts(false, &vis);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *FixRockWall::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, RockInteractions::EXTRACT) == 0) return interactions_handle();
+  return nullptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -506,10 +534,9 @@ template <class F> void FixRockWall::for_each_touch(F &&f)
 void FixRockWall::add_stiffness(double **k)
 {
   const double *radius = atom->radius;
-  for_each_touch([&](int i, const Law &c, const ROCKDEM::WallTouch &t) {
-    const double overlap = radius[i] - t.dist;
-    ROCKDEM::add_interaction_stiffness(k[i], c.kn, c.ks, -t.nx, -t.ny, radius[i] - 0.5 * overlap,
-                                       0.0);
+  for_each_touch([&](int i, const ROCKDEM::ContactLaw &c, const ROCKDEM::WallTouch &t) {
+    const ROCKDEM::WallPoint w = ROCKDEM::wall_point(radius[i], t.dist);
+    ROCKDEM::add_interaction_stiffness(k[i], c.kn, c.ks, -t.nx, -t.ny, w.a, 0.0);
   });
 }
 
@@ -583,7 +610,7 @@ double FixRockWall::compute_scalar()
 {
   double e = 0.0, all = 0.0;
   const double *radius = atom->radius;
-  for_each_touch([&](int i, const Law &c, const ROCKDEM::WallTouch &t) {
+  for_each_touch([&](int i, const ROCKDEM::ContactLaw &c, const ROCKDEM::WallTouch &t) {
     double fs = 0.0;
     for (int k = 0; k < MAXC; k++)
       if (slot_feature[i][k] == t.feature) fs = slot_fs[i][k];

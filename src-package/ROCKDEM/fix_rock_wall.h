@@ -12,14 +12,16 @@ FixStyle(rock/wall,FixRockWall);
 #define LMP_FIX_ROCK_WALL_H
 
 #include "fix.h"
-#include "rock_force_source.h"
+#include "rock_interactions.h"
+
+#include "physics/contact.h"
 
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class FixRockWall : public Fix, public RockForceSource {
+class FixRockWall : public Fix, public RockInteractions {
  public:
   // global vector
   enum { FX, FY, XW, YW, DX, DY, VX, VY, NCONTACT, SIGMA, WORK, NVECTOR };
@@ -47,10 +49,11 @@ class FixRockWall : public Fix, public RockForceSource {
   int size_restart(int) override;
   int maxsize_restart() override;
   double memory_usage() override;
+  void *extract(const char *, int &) override;
 
+  // RockInteractions: the wall contacts of owned atoms, their stiffness and current force
   void visit_forces(RockForceVisitor &v) override;
-  // critical-step stiffness sums of the wall contacts of owned atoms (ROCKDEM::StiffnessSum)
-  void add_stiffness(double **k);
+  void add_stiffness(double **k) override;
   // for load-ratio control: set the servo target (compression positive)
   void set_servo_target(double sigma) { servo_target = sigma; }
   bool is_servo() const { return mode == SERVO; }
@@ -78,7 +81,6 @@ class FixRockWall : public Fix, public RockForceSource {
   int servo_var_index;
   int servo_every;
 
-  class PairRockContact *pair;
   double **slot_feature, **slot_fs;    // per atom: MAXC (feature, shear force) pairs
   double *ncontact_atom;                // per atom: contacts with this wall (output)
   int nmax_atom;
@@ -92,17 +94,16 @@ class FixRockWall : public Fix, public RockForceSource {
   bigint reduced_step;
   double work_total;    // unused since the work accumulates in local[S_WORK]; kept at 0
 
-  struct Law {
-    double kn, ks, mu;
-  };
-  std::vector<Law> law;    // per atom type
+  std::vector<ROCKDEM::ContactLaw> law;    // per atom type
 
-  void compute_contacts(bool apply, class RockForceVisitor *vis);
+  void compute_contacts(bool apply, RockForceVisitor *vis);
   // f(i, law, touch) for every contact of an owned group atom with the wall (defined and
   // used in fix_rock_wall.cpp only)
   template <class F> void for_each_touch(F &&f);
   void reduce();
   double normal_stress(const double *sum);
+  void parse_args(int narg, char **arg);
+  void parse_servo(int &iarg, int narg, char **arg, bool &have_sigma);
   void parse_points(int &iarg, int narg, char **arg);
 };
 

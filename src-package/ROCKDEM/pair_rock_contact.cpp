@@ -26,8 +26,8 @@
 #include "update.h"
 
 #include "physics/dynamics.h"
+#include "physics/interaction.h"
 #include "rock_args.h"
-#include "rock_force_visitor.h"
 
 #include <cmath>
 #include <cstring>
@@ -38,8 +38,8 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 PairRockContact::PairRockContact(LAMMPS *lmp) :
-    PairGranHookeHistory(lmp), thickness(1.0), overlap_max(0.5), ball_emod(nullptr),
-    ball_ratio(nullptr), ball_mu(nullptr), law(nullptr), explicit_set(nullptr), law_in(nullptr)
+    PairGranHookeHistory(lmp), thickness(1.0), overlap_max(0.5), balls(nullptr), given(nullptr),
+    law(nullptr)
 {
   size_history = 1;
   single_extra = 2;
@@ -68,12 +68,9 @@ PairRockContact::PairRockContact(LAMMPS *lmp) :
 PairRockContact::~PairRockContact()
 {
   delete[] pvector;
-  memory->destroy(ball_emod);
-  memory->destroy(ball_ratio);
-  memory->destroy(ball_mu);
+  memory->destroy(balls);
+  memory->destroy(given);
   memory->destroy(law);
-  memory->destroy(law_in);
-  memory->destroy(explicit_set);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -83,15 +80,12 @@ void PairRockContact::allocate_rock()
   if (!allocated) allocate();
   if (law) return;
   const int n = atom->ntypes;
-  memory->create(ball_emod, n + 1, "pair:ball_emod");
-  memory->create(ball_ratio, n + 1, "pair:ball_ratio");
-  memory->create(ball_mu, n + 1, "pair:ball_mu");
+  memory->create(balls, n + 1, "pair:balls");
+  memory->create(given, n + 1, n + 1, "pair:given");
   memory->create(law, n + 1, n + 1, "pair:law");
-  memory->create(law_in, n + 1, n + 1, "pair:law_in");
-  memory->create(explicit_set, n + 1, n + 1, "pair:explicit_set");
   for (int i = 0; i <= n; i++) {
-    ball_emod[i] = ball_ratio[i] = ball_mu[i] = 0.0;
-    for (int j = 0; j <= n; j++) explicit_set[i][j] = 0;
+    balls[i] = ROCKDEM::Ball();
+    for (int j = 0; j <= n; j++) given[i][j] = Given();
   }
 }
 
@@ -154,13 +148,10 @@ void PairRockContact::coeff(int narg, char **arg)
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      if (i == j) {
-        ball_emod[i] = emod;
-        ball_ratio[i] = ratio;
-        ball_mu[i] = mu;
-      }
-      law_in[i][j] = ROCKDEM::contact_from_balls(thickness, emod, ratio, mu, emod, ratio, mu);
-      explicit_set[i][j] = 1;
+      const ROCKDEM::Ball b{emod, ratio, mu};
+      if (i == j) balls[i] = b;
+      given[i][j].law = ROCKDEM::contact_from_balls(thickness, b, b);
+      given[i][j].set = 1;
       setflag[i][j] = 1;
       count++;
     }
@@ -189,14 +180,13 @@ void PairRockContact::init_style()
 
 double PairRockContact::init_one(int i, int j)
 {
-  if (!explicit_set[i][j]) {
-    if (ball_emod[i] <= 0.0 || ball_emod[j] <= 0.0)
+  if (!given[i][j].set) {
+    if (balls[i].emod <= 0.0 || balls[j].emod <= 0.0)
       error->all(FLERR, "Pair style rock/contact: pair_coeff {} {} or {} {} and {} {} must be set",
                  i, j, i, i, j, j);
-    law_in[i][j] = ROCKDEM::contact_from_balls(thickness, ball_emod[i], ball_ratio[i], ball_mu[i],
-                                               ball_emod[j], ball_ratio[j], ball_mu[j]);
+    given[i][j].law = ROCKDEM::contact_from_balls(thickness, balls[i], balls[j]);
   }
-  law[i][j] = law[j][i] = law_in[i][j];
+  law[i][j] = law[j][i] = given[i][j].law;
   return PairGranHookeHistory::init_one(i, j);
 }
 
@@ -243,7 +233,7 @@ void PairRockContact::compute(int eflag, int vflag)
       const double rsq = dx * dx + dy * dy;
       const double radj = radius[j];
       const double radsum = radi + radj;
-      if (rsq >= radsum * radsum) {
+      if (!ROCKDEM::disks_touch(rsq, radi, radj)) {
         touch[jj] = 0;
         shear[jj] = 0.0;
         continue;
@@ -255,11 +245,8 @@ void PairRockContact::compute(int eflag, int vflag)
       // a run is a packing or input error, not a contact
       if (r <= 1e-12 * radsum || (setup_check && radsum - r > overlap_max * MIN(radi, radj)))
         overlap_error(i, j, r);
-      const double rinv = 1.0 / r;
-      const double nx = dx * rinv, ny = dy * rinv;    // from i to j
-      const double tx = -ny, ty = nx;
+      const ROCKDEM::DiskPair g = ROCKDEM::contact_geometry(dx, dy, r, radi, radj);
       const double overlap = radsum - r;
-      const double ai = radi - 0.5 * overlap, aj = radj - 0.5 * overlap;
       const double fn = ROCKDEM::contact_normal_force(c, overlap);
       const double sgn = tag[i] < tag[j] ? 1.0 : -1.0;
 
@@ -267,8 +254,8 @@ void PairRockContact::compute(int eflag, int vflag)
       double fs = -sgn * shear[jj];
       double dus = 0.0;
       if (shearupdate)
-        dus = ((v[j][0] - v[i][0]) * tx + (v[j][1] - v[i][1]) * ty - omega[i][2] * ai -
-               omega[j][2] * aj) *
+        dus = ROCKDEM::shear_velocity(g, v[i][0], v[i][1], omega[i][2], v[j][0], v[j][1],
+                                      omega[j][2]) *
             dt;
       const double ftrial = fs - c.ks * dus;
       if (ROCKDEM::contact_shear_update(c, fn, dus, fs))
@@ -276,14 +263,14 @@ void PairRockContact::compute(int eflag, int vflag)
             ROCKDEM::contact_slip_dissipation(c, ftrial, fs);
       shear[jj] = -sgn * fs;
 
-      const double fjx = fn * nx + fs * tx, fjy = fn * ny + fs * ty;
+      const double fjx = fn * g.nx + fs * g.tx, fjy = fn * g.ny + fs * g.ty;
       f[i][0] -= fjx;
       f[i][1] -= fjy;
-      torque[i][2] -= ai * fs;
+      torque[i][2] -= g.ai * fs;
       if (newton_pair || j < nlocal) {
         f[j][0] += fjx;
         f[j][1] += fjy;
-        torque[j][2] -= aj * fs;
+        torque[j][2] -= g.aj * fs;
       }
       if (evflag) {
         const double evdwl = eflag ? ROCKDEM::contact_energy(c, overlap, fs) : 0.0;
@@ -293,35 +280,43 @@ void PairRockContact::compute(int eflag, int vflag)
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   each current contact of the neighbor list once: f(i, j, jj, geometry, overlap, law)
+------------------------------------------------------------------------- */
 
-void PairRockContact::add_stiffness(double **k)
+template <class F> void PairRockContact::for_each_contact(F &&f)
 {
+  if (!list) return;    // before the first run: no neighbor list, no contacts
   double **x = atom->x;
   const double *radius = atom->radius;
   const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
-      const double radsum = radius[i] + radius[j];
       const double rsq = dx * dx + dy * dy;
-      if (rsq >= radsum * radsum) continue;
-      const ROCKDEM::ContactLaw &c = law[type[i]][type[j]];
+      if (!ROCKDEM::disks_touch(rsq, radius[i], radius[j])) continue;
       const double r = sqrt(rsq);
-      const double overlap = radsum - r;
-      const double nx = dx / r, ny = dy / r;
-      ROCKDEM::add_interaction_stiffness(k[i], c.kn, c.ks, nx, ny, radius[i] - 0.5 * overlap,
-                                         0.0);
-      if (newton_pair || j < nlocal)
-        ROCKDEM::add_interaction_stiffness(k[j], c.kn, c.ks, -nx, -ny,
-                                           radius[j] - 0.5 * overlap, 0.0);
+      const ROCKDEM::DiskPair g = ROCKDEM::contact_geometry(dx, dy, r, radius[i], radius[j]);
+      f(i, j, jj, g, radius[i] + radius[j] - r, law[type[i]][type[j]]);
     }
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairRockContact::add_stiffness(double **k)
+{
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  for_each_contact(
+      [&](int i, int j, int, const ROCKDEM::DiskPair &g, double, const ROCKDEM::ContactLaw &c) {
+        ROCKDEM::add_interaction_stiffness(k[i], c.kn, c.ks, g.nx, g.ny, g.ai, 0.0);
+        if (newton_pair || j < nlocal)
+          ROCKDEM::add_interaction_stiffness(k[j], c.kn, c.ks, -g.nx, -g.ny, g.aj, 0.0);
+      });
 }
 
 /* ----------------------------------------------------------------------
@@ -332,36 +327,21 @@ void PairRockContact::add_stiffness(double **k)
 void PairRockContact::visit_forces(RockForceVisitor &vis)
 {
   double **x = atom->x;
-  const double *radius = atom->radius;
-  const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   double **firstshear = fix_history->firstvalue;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const double *shear = firstshear[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
-      const double radsum = radius[i] + radius[j];
-      const double rsq = dx * dx + dy * dy;
-      if (rsq >= radsum * radsum) continue;
-      const ROCKDEM::ContactLaw &c = law[type[i]][type[j]];
-      const double r = sqrt(rsq);
-      const double nx = dx / r, ny = dy / r, tx = -ny, ty = nx;
-      const double overlap = radsum - r;
-      const double ai = radius[i] - 0.5 * overlap;
-      const double fn = ROCKDEM::contact_normal_force(c, overlap);
-      const double sgn = tag[i] < tag[j] ? 1.0 : -1.0;
-      const double fs = -sgn * shear[jj];
-      const double fjx = fn * nx + fs * tx, fjy = fn * ny + fs * ty;
-      const double cx = x[i][0] + ai * nx, cy = x[i][1] + ai * ny;
-      vis.interaction(0, i, j, -fjx, -fjy, 0.0, cx, cy);
-      if (newton_pair || j < nlocal) vis.interaction(0, j, i, fjx, fjy, 0.0, cx, cy);
-    }
-  }
+  for_each_contact([&](int i, int j, int jj, const ROCKDEM::DiskPair &g, double overlap,
+                       const ROCKDEM::ContactLaw &c) {
+    const double fn = ROCKDEM::contact_normal_force(c, overlap);
+    const double sgn = tag[i] < tag[j] ? 1.0 : -1.0;
+    const double fs = -sgn * firstshear[i][jj];
+    const double fjx = fn * g.nx + fs * g.tx, fjy = fn * g.ny + fs * g.ty;
+    const double cx = g.cx(x[i][0]), cy = g.cy(x[i][1]);
+    vis.interaction(RockInteraction::CONTACT, i, j, -fjx, -fjy, 0.0, cx, cy);
+    if (newton_pair || j < nlocal)
+      vis.interaction(RockInteraction::CONTACT, j, i, fjx, fjy, 0.0, cx, cy);
+  });
 }
 
 /* ---------------------------------------------------------------------- */
@@ -371,13 +351,13 @@ void PairRockContact::write_restart(FILE *fp)
   write_restart_settings(fp);
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++) {
-    fwrite(&ball_emod[i], sizeof(double), 1, fp);
-    fwrite(&ball_ratio[i], sizeof(double), 1, fp);
-    fwrite(&ball_mu[i], sizeof(double), 1, fp);
+    fwrite(&balls[i].emod, sizeof(double), 1, fp);
+    fwrite(&balls[i].ratio, sizeof(double), 1, fp);
+    fwrite(&balls[i].mu, sizeof(double), 1, fp);
     for (int j = i; j <= n; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      fwrite(&explicit_set[i][j], sizeof(int), 1, fp);
-      fwrite(&law_in[i][j], sizeof(ROCKDEM::ContactLaw), 1, fp);
+      fwrite(&given[i][j].set, sizeof(int), 1, fp);
+      fwrite(&given[i][j].law, sizeof(ROCKDEM::ContactLaw), 1, fp);
     }
   }
 }
@@ -389,27 +369,22 @@ void PairRockContact::read_restart(FILE *fp)
   read_restart_settings(fp);
   allocate_rock();
   const int n = atom->ntypes;
-  const int me = comm->me;
   for (int i = 1; i <= n; i++) {
-    if (me == 0) {
-      utils::sfread(FLERR, &ball_emod[i], sizeof(double), 1, fp, nullptr, error);
-      utils::sfread(FLERR, &ball_ratio[i], sizeof(double), 1, fp, nullptr, error);
-      utils::sfread(FLERR, &ball_mu[i], sizeof(double), 1, fp, nullptr, error);
-    }
-    MPI_Bcast(&ball_emod[i], 1, MPI_DOUBLE, 0, world);
-    MPI_Bcast(&ball_ratio[i], 1, MPI_DOUBLE, 0, world);
-    MPI_Bcast(&ball_mu[i], 1, MPI_DOUBLE, 0, world);
-    for (int j = i; j <= n; j++) {
-      if (me == 0) {
+    if (comm->me == 0) {
+      utils::sfread(FLERR, &balls[i].emod, sizeof(double), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &balls[i].ratio, sizeof(double), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &balls[i].mu, sizeof(double), 1, fp, nullptr, error);
+      for (int j = i; j <= n; j++) {
         utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-        utils::sfread(FLERR, &explicit_set[i][j], sizeof(int), 1, fp, nullptr, error);
-        utils::sfread(FLERR, &law_in[i][j], sizeof(ROCKDEM::ContactLaw), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &given[i][j].set, sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &given[i][j].law, sizeof(ROCKDEM::ContactLaw), 1, fp, nullptr, error);
       }
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      MPI_Bcast(&explicit_set[i][j], 1, MPI_INT, 0, world);
-      MPI_Bcast(&law_in[i][j], sizeof(ROCKDEM::ContactLaw), MPI_CHAR, 0, world);
     }
   }
+  // one broadcast per table: the balls, the set flags, the given laws
+  MPI_Bcast(&balls[0], (n + 1) * (int) sizeof(ROCKDEM::Ball), MPI_CHAR, 0, world);
+  MPI_Bcast(&setflag[0][0], (n + 1) * (n + 1), MPI_INT, 0, world);
+  MPI_Bcast(&given[0][0], (n + 1) * (n + 1) * (int) sizeof(Given), MPI_CHAR, 0, world);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -456,7 +431,7 @@ void PairRockContact::read_restart_settings(FILE *fp)
 void PairRockContact::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
-    fprintf(fp, "%d %.17g %.17g %.17g\n", i, ball_emod[i], ball_ratio[i], ball_mu[i]);
+    fprintf(fp, "%d %.17g %.17g %.17g\n", i, balls[i].emod, balls[i].ratio, balls[i].mu);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -480,7 +455,7 @@ double PairRockContact::single(int i, int j, int itype, int jtype, double rsq, d
 {
   fforce = svector[0] = svector[1] = 0.0;
   const double radsum = atom->radius[i] + atom->radius[j];
-  if (rsq >= radsum * radsum) return 0.0;
+  if (!ROCKDEM::disks_touch(rsq, atom->radius[i], atom->radius[j])) return 0.0;
   const ROCKDEM::ContactLaw &c = law[itype][jtype];
   const double r = sqrt(rsq);
   const double overlap = radsum - r;
@@ -511,5 +486,9 @@ void *PairRockContact::extract(const char *str, int &dim)
 {
   dim = 0;
   if (strcmp(str, "thickness") == 0) return (void *) &thickness;
-  return nullptr;
+  if (strcmp(str, RockInteractions::EXTRACT) == 0) return interactions_handle();
+  // the balls per type (ROCKDEM::Ball, emod 0 where pair_coeff I I was not given)
+  dim = 1;
+  if (strcmp(str, "rock/balls") == 0) return (void *) balls;
+  return PairGranHookeHistory::extract(str, dim);
 }

@@ -14,12 +14,13 @@ PairStyle(rock/contact,PairRockContact);
 #include "GRANULAR/pair_gran_hooke_history.h"
 
 #include "physics/contact.h"
+#include "rock_interactions.h"
 
 namespace LAMMPS_NS {
 
 // reuses gran/hooke/history's neighbor-history plumbing (size-based list, FixNeighHistory,
 // rigid-body awareness); the force loop is a lean 2D one with a scalar shear history
-class PairRockContact : public PairGranHookeHistory {
+class PairRockContact : public PairGranHookeHistory, public RockInteractions {
  public:
   PairRockContact(class LAMMPS *);
   ~PairRockContact() override;
@@ -37,31 +38,24 @@ class PairRockContact : public PairGranHookeHistory {
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
 
-  // add each touching contact's stiffness to its two atoms (owned and ghost)
-  // critical-step stiffness sums per atom (ROCKDEM::StiffnessSum layout)
-  void add_stiffness(double **k);
-  // report every touching contact's force on each of its owned atoms (current state)
-  void visit_forces(class RockForceVisitor &v);
-
-  // ball properties of a type (pair_coeff I I): normal and shear ball stiffness, friction
-  bool ball(int type, double &kn_ball, double &ks_ball, double &mu) const
-  {
-    if (!ball_emod || ball_emod[type] <= 0.0) return false;
-    kn_ball = 2.0 * thickness * ball_emod[type];
-    ks_ball = kn_ball / ball_ratio[type];
-    mu = ball_mu[type];
-    return true;
-  }
+  // RockInteractions: every touching contact, its stiffness and its current force
+  void add_stiffness(double **k) override;
+  void visit_forces(RockForceVisitor &v) override;
 
   double thickness;
   double overlap_max;    // deepest overlap at a run's setup, a fraction of the smaller radius
 
  protected:
   [[noreturn]] void overlap_error(int i, int j, double r) const;
-  double *ball_emod, *ball_ratio, *ball_mu;    // per type, from pair_coeff I I
-  ROCKDEM::ContactLaw **law;                   // per type pair, after mixing
-  int **explicit_set;                          // I J given directly (no mixing)
-  ROCKDEM::ContactLaw **law_in;
+  template <class F> void for_each_contact(F &&f);
+  // a contact law given directly by pair_coeff I J (I != J), not mixed from the balls
+  struct Given {
+    int set = 0;
+    ROCKDEM::ContactLaw law;
+  };
+  ROCKDEM::Ball *balls;         // per type, from pair_coeff I I (emod 0: not given)
+  Given **given;                // per type pair, as pair_coeff gave it
+  ROCKDEM::ContactLaw **law;    // per type pair, after mixing: what the force loop uses
 
   void allocate_rock();
 };

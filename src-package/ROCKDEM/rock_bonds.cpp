@@ -31,46 +31,12 @@
 
 using namespace LAMMPS_NS;
 
-void RockBonds::command(int narg, char **arg)
+/* ----------------------------------------------------------------------
+   a full neighbor list of the current positions, built outside a run
+------------------------------------------------------------------------- */
+
+NeighList *RockBonds::full_list(double gap)
 {
-  if (narg < 5) utils::missing_cmd_args(FLERR, "rock/bonds (group1 group2 btype gap G)", error);
-  if (domain->box_exist == 0) error->all(FLERR, "rock/bonds command before simulation box is defined");
-  if (atom->molecular != Atom::MOLECULAR)
-    error->all(FLERR, "rock/bonds requires an atom style with bonds");
-  if (!atom->radius_flag) error->all(FLERR, "rock/bonds requires atom attribute radius");
-
-  const int g1 = group->find(arg[0]), g2 = group->find(arg[1]);
-  if (g1 < 0) error->all(FLERR, "rock/bonds: group {} does not exist", arg[0]);
-  if (g2 < 0) error->all(FLERR, "rock/bonds: group {} does not exist", arg[1]);
-  const int bit1 = group->bitmask[g1], bit2 = group->bitmask[g2];
-  const int btype = utils::inumeric(FLERR, arg[2], false, lmp);
-  if (btype <= 0 || btype > atom->nbondtypes)
-    error->all(FLERR, "rock/bonds: bond type must be in [1, {}], got {}", atom->nbondtypes, btype);
-  if (strcmp(arg[3], "gap") != 0)
-    error->all(FLERR, "rock/bonds: expected keyword 'gap' as argument 4, got '{}'", arg[3]);
-  const double gap = ROCKDEM_LMP::numeric(FLERR, arg[4], lmp, "rock/bonds");
-  if (gap < 0.0) error->all(FLERR, "rock/bonds: gap must be >= 0, got {}", gap);
-  int clumps = atom->molecule_flag;
-  int balance = 0;
-  int iarg = 5;
-  while (iarg < narg) {
-    if (strcmp(arg[iarg], "clumps") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/bonds clumps", error);
-      clumps = utils::logical(FLERR, arg[iarg + 1], false, lmp);
-      if (clumps && !atom->molecule_flag)
-        error->all(FLERR, "rock/bonds clumps yes needs molecule IDs (atom_style with molecule)");
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "balance") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/bonds balance", error);
-      balance = utils::logical(FLERR, arg[iarg + 1], false, lmp);
-      iarg += 2;
-    } else {
-      error->all(FLERR, "rock/bonds: unknown keyword '{}' (valid: clumps, balance)", arg[iarg]);
-    }
-  }
-  if (!force->pair) error->all(FLERR, "rock/bonds requires a pair style (for the neighbor list)");
-
-  const bigint nbonds_before = atom->nbonds;
   neighbor->add_request(this, "rock/bonds", NeighConst::REQ_FULL);
   lmp->init();
   if (gap > neighbor->skin)
@@ -88,7 +54,16 @@ void RockBonds::command(int narg, char **arg)
   neighbor->build(1);
   auto list = neighbor->find_list(this);
   neighbor->build_one(list);
+  return list;
+}
 
+/* ----------------------------------------------------------------------
+   a bond for every pair of the two groups closer than the gap, stored on its owner
+------------------------------------------------------------------------- */
+
+void RockBonds::add_bonds(NeighList *list, int bit1, int bit2, int btype, double gap, bool clumps,
+                          bool balance)
+{
   const tagint *tag = atom->tag;
   const int *mask = atom->mask;
   const tagint *mol = atom->molecule;
@@ -141,12 +116,58 @@ void RockBonds::command(int narg, char **arg)
       }
     }
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void RockBonds::command(int narg, char **arg)
+{
+  if (narg < 5) utils::missing_cmd_args(FLERR, "rock/bonds (group1 group2 btype gap G)", error);
+  if (domain->box_exist == 0)
+    error->all(FLERR, "rock/bonds command before simulation box is defined");
+  if (atom->molecular != Atom::MOLECULAR)
+    error->all(FLERR, "rock/bonds requires an atom style with bonds");
+  if (!atom->radius_flag) error->all(FLERR, "rock/bonds requires atom attribute radius");
+
+  const int g1 = group->find(arg[0]), g2 = group->find(arg[1]);
+  if (g1 < 0) error->all(FLERR, "rock/bonds: group {} does not exist", arg[0]);
+  if (g2 < 0) error->all(FLERR, "rock/bonds: group {} does not exist", arg[1]);
+  const int bit1 = group->bitmask[g1], bit2 = group->bitmask[g2];
+  const int btype = utils::inumeric(FLERR, arg[2], false, lmp);
+  if (btype <= 0 || btype > atom->nbondtypes)
+    error->all(FLERR, "rock/bonds: bond type must be in [1, {}], got {}", atom->nbondtypes, btype);
+  if (strcmp(arg[3], "gap") != 0)
+    error->all(FLERR, "rock/bonds: expected keyword 'gap' as argument 4, got '{}'", arg[3]);
+  const double gap = ROCKDEM_LMP::numeric(FLERR, arg[4], lmp, "rock/bonds");
+  if (gap < 0.0) error->all(FLERR, "rock/bonds: gap must be >= 0, got {}", gap);
+  int clumps = atom->molecule_flag;
+  int balance = 0;
+  int iarg = 5;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "clumps") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/bonds clumps", error);
+      clumps = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      if (clumps && !atom->molecule_flag)
+        error->all(FLERR, "rock/bonds clumps yes needs molecule IDs (atom_style with molecule)");
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "balance") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/bonds balance", error);
+      balance = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "rock/bonds: unknown keyword '{}' (valid: clumps, balance)", arg[iarg]);
+    }
+  }
+  if (!force->pair) error->all(FLERR, "rock/bonds requires a pair style (for the neighbor list)");
+
+  const bigint nbonds_before = atom->nbonds;
+  add_bonds(full_list(gap), bit1, bit2, btype, gap, clumps != 0, balance != 0);
   neighbor->init();
 
   bigint nb = 0;
-  for (int i = 0; i < atom->nlocal; i++) nb += num_bond[i];
+  for (int i = 0; i < atom->nlocal; i++) nb += atom->num_bond[i];
   MPI_Allreduce(&nb, &atom->nbonds, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (!newton_bond) atom->nbonds /= 2;
+  if (!force->newton_bond) atom->nbonds /= 2;
 
   Special sp(lmp);
   sp.build();

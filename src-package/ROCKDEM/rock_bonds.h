@@ -19,6 +19,11 @@ class RockBonds : public Command {
  public:
   RockBonds(class LAMMPS *lmp) : Command(lmp) {}
   void command(int, char **) override;
+
+ private:
+  class NeighList *full_list(double gap);
+  void add_bonds(class NeighList *list, int bit1, int bit2, int btype, double gap, bool clumps,
+                 bool balance);
 };
 
 }    // namespace LAMMPS_NS

@@ -102,10 +102,365 @@ inline imageint pack_image(int ix, int iy, int iz)
 
 RockClump::RockClump(LAMMPS *lmp) : Command(lmp) {}
 
+namespace {
+
+// the command's settings
+struct Options {
+  ROCKDEM::StampParams sp;
+  enum Mode { CLUMP, CLUSTER, EXISTING } mode = CLUMP;
+  bool setup = true;
+  double gap = 0.0;
+  std::string infile, gname;
+  bool cluster() const { return mode == CLUSTER; }
+  bool existing() const { return mode == EXISTING; }
+  const char *what() const { return cluster() ? "cluster" : "clump"; }
+  const char *modename() const
+  {
+    return cluster() ? "cluster" : (existing() ? "existing" : "clump");
+  }
+};
+
+// the group's disks on rank 0 in tag order: everything below is a function of the tags and
+// coordinates only
+struct Disks {
+  int n = 0;
+  std::vector<int64_t> tg;
+  std::vector<double> px, py, pr, pm, pvx, pvy, pwz;
+  std::vector<int> pix, piy;
+  std::vector<tagint> pmol;
+  std::vector<double> ux, uy;    // unwrapped centres, each clump contiguous
+};
+
+Disks sorted_disks(std::vector<double> &all, int n)
+{
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return all[(size_t) a * NG + G_TAG] < all[(size_t) b * NG + G_TAG];
+  });
+  Disks d;
+  d.n = n;
+  d.tg.resize(n);
+  for (auto *v : {&d.px, &d.py, &d.pr, &d.pm, &d.pvx, &d.pvy, &d.pwz}) v->resize(n);
+  d.pix.resize(n);
+  d.piy.resize(n);
+  d.pmol.resize(n);
+  for (int k = 0; k < n; k++) {
+    const double *g = &all[(size_t) order[k] * NG];
+    d.tg[k] = (int64_t) g[G_TAG];
+    d.px[k] = g[G_X];
+    d.py[k] = g[G_Y];
+    d.pr[k] = g[G_R];
+    d.pm[k] = g[G_M];
+    d.pvx[k] = g[G_VX];
+    d.pvy[k] = g[G_VY];
+    d.pwz[k] = g[G_WZ];
+    d.pix[k] = (int) g[G_IX];
+    d.piy[k] = (int) g[G_IY];
+    d.pmol[k] = (tagint) g[G_MOL];
+  }
+  all.clear();
+  all.shrink_to_fit();
+  return d;
+}
+
+// the clump of each disk (1..nc, 0 = free), the molecule id of each clump, its members in tag
+// order
+struct Clumps {
+  std::vector<int> clump;
+  std::vector<tagint> mol{0};
+  int nc = 0, nclumped = 0;
+  std::vector<std::vector<int>> members;
+};
+
+// existing mode: molecule ids shared by two or more disks of the group are clumps, in id order
+Clumps existing_clumps(const Disks &d, std::vector<double> &summary)
+{
+  const int n = d.n;
+  Clumps c;
+  c.clump.assign(n, 0);
+  std::vector<int> byid(n);
+  std::iota(byid.begin(), byid.end(), 0);
+  std::stable_sort(byid.begin(), byid.end(), [&](int a, int b) {
+    return d.pmol[a] < d.pmol[b];
+  });
+  for (int q = 0; q < n;) {
+    int e = q;
+    while (e < n && d.pmol[byid[e]] == d.pmol[byid[q]]) e++;
+    if (e - q >= 2 && d.pmol[byid[q]] > 0) {
+      c.nc++;
+      c.mol.push_back(d.pmol[byid[q]]);
+      for (int u = q; u < e; u++) c.clump[byid[u]] = c.nc;
+      c.nclumped += e - q;
+    }
+    q = e;
+  }
+  summary[S_REACHED] = 1.0;
+  return c;
+}
+
+// clump and cluster modes: the stamping kernel on the contact list
+Clumps stamped_clumps(const Disks &d, const Options &o, const ROCKDEM::Box2D &box,
+                      std::vector<double> &summary)
+{
+  const auto contacts =
+      ROCKDEM::find_contacts(d.n, d.px.data(), d.py.data(), d.pr.data(), d.tg.data(), o.gap, box);
+  const auto res = ROCKDEM::stamp_clumps(d.n, d.px.data(), d.py.data(), d.pr.data(), d.tg.data(),
+                                         contacts, o.sp, box);
+  Clumps c;
+  c.clump = res.clump;
+  c.nc = res.nclumps;
+  c.nclumped = res.nclumped;
+  for (int k = 1; k <= c.nc; k++) c.mol.push_back(k);
+  summary[S_REACHED] = res.reached ? 1.0 : 0.0;
+  summary[S_PASSES] = res.passes;
+  summary[S_STAMPS] = res.stamps;
+  summary[S_NCONTACTS] = (double) contacts.size();
+  summary[S_RETAKEN] = res.retaken;
+  return c;
+}
+
+// unwrapped, contiguous member coordinates (anchor: the member of smallest tag); image flags
+// of the other members follow their anchor
+void unwrap_members(Disks &d, const Clumps &c, const ROCKDEM::Box2D &box)
+{
+  d.ux.resize(d.n);
+  d.uy.resize(d.n);
+  for (int k = 0; k < d.n; k++) {
+    d.ux[k] = d.px[k] + (box.px ? d.pix[k] * box.lx : 0.0);
+    d.uy[k] = d.py[k] + (box.py ? d.piy[k] * box.ly : 0.0);
+  }
+  for (int cl = 1; cl <= c.nc; cl++) {
+    const int a = c.members[cl][0];
+    for (int k : c.members[cl]) {
+      if (k == a) continue;
+      double dx = d.ux[k] - d.ux[a], dy = d.uy[k] - d.uy[a];
+      box.min_image(dx, dy);
+      const double tx = d.ux[a] + dx, ty = d.uy[a] + dy;
+      if (box.px) d.pix[k] += (int) std::lround((tx - d.ux[k]) / box.lx);
+      if (box.py) d.piy[k] += (int) std::lround((ty - d.uy[k]) / box.ly);
+      d.ux[k] = tx;
+      d.uy[k] = ty;
+    }
+  }
+}
+
+// per disk: tag, molecule id (clumps 1..nc, free disks nc+1.. in tag order; existing:
+// unchanged), image flags, rigid-clump membership; the clump counts into the summary
+void fill_result(const Disks &d, const Clumps &c, bool existing, std::vector<double> &result,
+                 std::vector<double> &summary)
+{
+  tagint nextfree = c.nc;
+  int nrigid = 0, nsingle = 0, maxmembers = 0;
+  for (int cl = 1; cl <= c.nc; cl++) {
+    const int sz = (int) c.members[cl].size();
+    if (sz >= 2)
+      nrigid++;
+    else
+      nsingle++;
+    maxmembers = std::max(maxmembers, sz);
+  }
+  for (int k = 0; k < d.n; k++) {
+    double *o = &result[(size_t) k * NR];
+    o[R_TAG] = (double) d.tg[k];
+    const int cl = c.clump[k];
+    if (existing)
+      o[R_MOL] = (double) d.pmol[k];
+    else
+      o[R_MOL] = (double) (cl > 0 ? (tagint) cl : ++nextfree);
+    o[R_IX] = d.pix[k];
+    o[R_IY] = d.piy[k];
+    o[R_RIGID] = (cl > 0 && c.members[cl].size() >= 2) ? 1.0 : 0.0;
+  }
+  summary[S_NCLUMPS] = c.nc;
+  summary[S_NRIGID] = nrigid;
+  summary[S_NSINGLE] = nsingle;
+  summary[S_NFREE] = d.n - c.nclumped;
+  summary[S_NCLUMPED] = c.nclumped;
+  summary[S_FRACTION] = double(c.nclumped) / d.n;
+  summary[S_MAXMEMBERS] = maxmembers;
+  summary[S_MEANMEMBERS] = c.nc > 0 ? double(c.nclumped) / c.nc : 0.0;
+}
+
+// mass properties and momentum of each clump (the one routine, physics/clump.h), the largest
+// centre span, the grain statistics and the size histogram
+struct Bodies {
+  std::vector<ROCKDEM::DiscBody> body;
+  std::vector<ROCKDEM::DiscMomentum> momentum;
+};
+
+Bodies clump_bodies(const Disks &d, const Clumps &c, std::vector<double> &summary,
+                    std::vector<double> &histogram)
+{
+  double maxextent = 0.0;
+  Bodies b;
+  b.body.resize(c.nc + 1);
+  b.momentum.resize(c.nc + 1);
+  for (int cl = 1; cl <= c.nc; cl++) {
+    const auto &mb = c.members[cl];
+    const int sz = (int) mb.size();
+    std::vector<double> m(sz), xx(sz), yy(sz), rr(sz), vx(sz), vy(sz), wz(sz);
+    for (int q = 0; q < sz; q++) {
+      const int k = mb[q];
+      m[q] = d.pm[k];
+      xx[q] = d.ux[k];
+      yy[q] = d.uy[k];
+      rr[q] = d.pr[k];
+      vx[q] = d.pvx[k];
+      vy[q] = d.pvy[k];
+      wz[q] = d.pwz[k];
+    }
+    b.body[cl] = ROCKDEM::disc_body(sz, m.data(), xx.data(), yy.data(), rr.data());
+    b.momentum[cl] = ROCKDEM::disc_body_momentum(sz, m.data(), xx.data(), yy.data(), rr.data(),
+                                                 vx.data(), vy.data(), wz.data(), b.body[cl]);
+    for (int p = 0; p < sz; p++)
+      for (int q = p + 1; q < sz; q++)
+        maxextent = std::max(maxextent, std::hypot(xx[p] - xx[q], yy[p] - yy[q]));
+  }
+  const ROCKDEM::ClumpStats st = ROCKDEM::clump_stats(d.n, d.pr.data(), c.clump, c.nc);
+  for (int sz = 1; sz < (int) st.histogram.size(); sz++)
+    histogram[std::min(sz, HMAX)] += st.histogram[sz];
+  summary[S_DIAMETER] = st.clump_diameter;
+  summary[S_EXTENT] = maxextent;
+  summary[S_SHARE] = st.share;
+  summary[S_NGRAINS] = st.ngrains;
+  summary[S_GRAINDIAM] = st.grain_diameter;
+  return b;
+}
+
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   the keywords after the group-ID
+------------------------------------------------------------------------- */
+
+static Options parse_options(LAMMPS *lmp, int narg, char **arg)
+{
+  Error *error = lmp->error;
+  Options o;
+  bool have_radius = false, have_seed = false;
+  int iarg = 1;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/clump " + key, error);
+    const char *val = arg[iarg + 1];
+    if (key == "radius") {
+      o.sp.radius = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
+      if (o.sp.radius <= 0.0)
+        error->all(FLERR, "Rock/clump: radius must be > 0, got {}", o.sp.radius);
+      have_radius = true;
+    } else if (key == "sd") {
+      o.sp.sd = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
+      if (o.sp.sd < 0.0) error->all(FLERR, "Rock/clump: sd must be >= 0, got {}", o.sp.sd);
+    } else if (key == "seed") {
+      const bigint s = utils::bnumeric(FLERR, val, false, lmp);
+      if (s <= 0) error->all(FLERR, "Rock/clump: seed must be a positive integer, got {}", s);
+      o.sp.seed = (uint64_t) s;
+      have_seed = true;
+    } else if (key == "fraction") {
+      o.sp.target = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
+      if (o.sp.target < 0.0 || o.sp.target > 1.0)
+        error->all(FLERR, "Rock/clump: fraction must be in [0, 1], got {}", o.sp.target);
+    } else if (key == "gap") {
+      o.gap = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
+      if (o.gap < 0.0) error->all(FLERR, "Rock/clump: gap must be >= 0, got {}", o.gap);
+    } else if (key == "mode") {
+      if (strcmp(val, "clump") == 0)
+        o.mode = Options::CLUMP;
+      else if (strcmp(val, "cluster") == 0)
+        o.mode = Options::CLUSTER;
+      else if (strcmp(val, "existing") == 0)
+        o.mode = Options::EXISTING;
+      else
+        error->all(FLERR, "Rock/clump: mode must be clump, cluster or existing, got '{}'", val);
+    } else if (key == "infile") {
+      o.infile = val;
+    } else if (key == "group") {
+      o.gname = val;
+      if (o.gname == "all") error->all(FLERR, "Rock/clump: group must not be 'all'");
+    } else if (key == "setup") {
+      o.setup = utils::logical(FLERR, val, false, lmp) != 0;
+    } else if (key == "select") {
+      if (strcmp(val, "centre") == 0)
+        o.sp.overlap = false;
+      else if (strcmp(val, "overlap") == 0)
+        o.sp.overlap = true;
+      else
+        error->all(FLERR, "Rock/clump: select must be centre or overlap, got '{}'", val);
+    } else if (key == "order") {
+      if (strcmp(val, "random") == 0)
+        o.sp.order = ROCKDEM::StampParams::RANDOM;
+      else if (strcmp(val, "tag") == 0)
+        o.sp.order = ROCKDEM::StampParams::TAG;
+      else
+        error->all(FLERR, "Rock/clump: order must be random or tag, got '{}'", val);
+    } else if (key == "retake") {
+      o.sp.retake = utils::logical(FLERR, val, false, lmp) != 0;
+    } else if (key == "max") {
+      o.sp.max_members = utils::inumeric(FLERR, val, false, lmp);
+      if (o.sp.max_members < 0)
+        error->all(FLERR, "Rock/clump: max must be >= 0 disks per clump (0: no cap), got {}",
+                   o.sp.max_members);
+    } else if (key == "passes") {
+      o.sp.max_passes = utils::inumeric(FLERR, val, false, lmp);
+      if (o.sp.max_passes < 1)
+        error->all(FLERR, "Rock/clump: passes must be >= 1, got {}", o.sp.max_passes);
+    } else {
+      error->all(
+          FLERR,
+          "Rock/clump: unknown keyword '{}' (valid: radius sd seed fraction gap select order "
+          "retake max mode infile group setup passes)",
+          key);
+    }
+    iarg += 2;
+  }
+  if (!o.existing() && !have_radius) error->all(FLERR, "Rock/clump: keyword radius is required");
+  if (!o.existing() && !have_seed) error->all(FLERR, "Rock/clump: keyword seed is required");
+  if (o.gname.empty()) o.gname = o.cluster() ? "clustered" : "clumped";
+  if (o.gname == arg[0])
+    error->all(FLERR, "Rock/clump: group {} must differ from the command's group-ID", o.gname);
+  if (o.cluster() && !o.infile.empty())
+    error->all(FLERR, "Rock/clump: infile is for rigid clumps, not with mode cluster");
+  return o;
+}
+
+/* ----------------------------------------------------------------------
+   the fix rigid/small infile of the clumps of two or more disks (rank 0)
+------------------------------------------------------------------------- */
+
+static void write_infile(LAMMPS *lmp, const std::string &infile, const Clumps &c, const Bodies &b,
+                         int nrigid)
+{
+  FILE *fp = fopen(infile.c_str(), "w");
+  if (!fp)
+    lmp->error->one(FLERR, "Rock/clump: cannot open infile {}: {}", infile, utils::getsyserror());
+  fmt::print(fp,
+             "# fix rigid/small infile written by rock/clump: {} rigid clumps of 2 or more "
+             "disks\n"
+             "# disc mass properties: mass = sum of member masses (overlaps not removed),\n"
+             "# izz = sum(m R^2/2 + m d^2), ixx, iyy = sum(m R^2/4 + m dy^2, dx^2), ixy = "
+             "-sum(m dx dy)\n"
+             "# id mass xcm ycm zcm ixx iyy izz ixy ixz iyz vxcm vycm vzcm lx ly lz ixcm "
+             "iycm izcm\n{}\n",
+             nrigid, nrigid);
+  for (int cl = 1; cl <= c.nc; cl++) {
+    if (c.members[cl].size() < 2) continue;
+    const auto &q = b.body[cl];
+    const auto &p = b.momentum[cl];
+    fmt::print(fp,
+               "{} {:.17g} {:.17g} {:.17g} 0 {:.17g} {:.17g} {:.17g} {:.17g} 0 0 "
+               "{:.17g} {:.17g} 0 0 0 {:.17g} 0 0 0\n",
+               c.mol[cl], q.mass, q.xc, q.yc, q.ixx, q.iyy, q.izz, q.ixy, p.vx, p.vy, p.lz);
+  }
+  fclose(fp);
+}
+
 /* ----------------------------------------------------------------------
    rock/clump group-ID radius R [sd S] seed N [fraction F] [gap G] [select centre|overlap]
               [order random|tag] [retake yes|no] [max N]
               [mode clump|cluster] [infile FILE] [group NAME] [setup yes|no] [passes N]
+   in named steps: gather the group's disks on rank 0, choose the clumps there, apply them on
+   every rank, set up the neighbor exclusion, report
 ------------------------------------------------------------------------- */
 
 void RockClump::command(int narg, char **arg)
@@ -124,106 +479,47 @@ void RockClump::command(int narg, char **arg)
   const int igroup = group->find(arg[0]);
   if (igroup < 0) error->all(FLERR, "Rock/clump: group {} does not exist", arg[0]);
   const int groupbit = group->bitmask[igroup];
+  const Options o = parse_options(lmp, narg, arg);
 
-  ROCKDEM::StampParams sp;
-  enum { CLUMP, CLUSTER, EXISTING } mode = CLUMP;
-  bool have_radius = false, have_seed = false, setup = true;
-  double gap = 0.0;
-  std::string infile, gname;
-
-  int iarg = 1;
-  while (iarg < narg) {
-    const std::string key = arg[iarg];
-    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "rock/clump " + key, error);
-    const char *val = arg[iarg + 1];
-    if (key == "radius") {
-      sp.radius = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
-      if (sp.radius <= 0.0) error->all(FLERR, "Rock/clump: radius must be > 0, got {}", sp.radius);
-      have_radius = true;
-    } else if (key == "sd") {
-      sp.sd = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
-      if (sp.sd < 0.0) error->all(FLERR, "Rock/clump: sd must be >= 0, got {}", sp.sd);
-    } else if (key == "seed") {
-      const bigint s = utils::bnumeric(FLERR, val, false, lmp);
-      if (s <= 0) error->all(FLERR, "Rock/clump: seed must be a positive integer, got {}", s);
-      sp.seed = (uint64_t) s;
-      have_seed = true;
-    } else if (key == "fraction") {
-      sp.target = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
-      if (sp.target < 0.0 || sp.target > 1.0)
-        error->all(FLERR, "Rock/clump: fraction must be in [0, 1], got {}", sp.target);
-    } else if (key == "gap") {
-      gap = ROCKDEM_LMP::numeric(FLERR, val, lmp, "rock/clump");
-      if (gap < 0.0) error->all(FLERR, "Rock/clump: gap must be >= 0, got {}", gap);
-    } else if (key == "mode") {
-      if (strcmp(val, "clump") == 0)
-        mode = CLUMP;
-      else if (strcmp(val, "cluster") == 0)
-        mode = CLUSTER;
-      else if (strcmp(val, "existing") == 0)
-        mode = EXISTING;
-      else
-        error->all(FLERR, "Rock/clump: mode must be clump, cluster or existing, got '{}'", val);
-    } else if (key == "infile") {
-      infile = val;
-    } else if (key == "group") {
-      gname = val;
-      if (gname == "all") error->all(FLERR, "Rock/clump: group must not be 'all'");
-    } else if (key == "setup") {
-      setup = utils::logical(FLERR, val, false, lmp) != 0;
-    } else if (key == "select") {
-      if (strcmp(val, "centre") == 0)
-        sp.overlap = false;
-      else if (strcmp(val, "overlap") == 0)
-        sp.overlap = true;
-      else
-        error->all(FLERR, "Rock/clump: select must be centre or overlap, got '{}'", val);
-    } else if (key == "order") {
-      if (strcmp(val, "random") == 0)
-        sp.order = ROCKDEM::StampParams::RANDOM;
-      else if (strcmp(val, "tag") == 0)
-        sp.order = ROCKDEM::StampParams::TAG;
-      else
-        error->all(FLERR, "Rock/clump: order must be random or tag, got '{}'", val);
-    } else if (key == "retake") {
-      sp.retake = utils::logical(FLERR, val, false, lmp) != 0;
-    } else if (key == "max") {
-      sp.max_members = utils::inumeric(FLERR, val, false, lmp);
-      if (sp.max_members < 0)
-        error->all(FLERR, "Rock/clump: max must be >= 0 disks per clump (0: no cap), got {}",
-                   sp.max_members);
-    } else if (key == "passes") {
-      sp.max_passes = utils::inumeric(FLERR, val, false, lmp);
-      if (sp.max_passes < 1)
-        error->all(FLERR, "Rock/clump: passes must be >= 1, got {}", sp.max_passes);
-    } else {
-      error->all(
-          FLERR,
-          "Rock/clump: unknown keyword '{}' (valid: radius sd seed fraction gap select order "
-          "retake max mode infile group setup passes)",
-          key);
-    }
-    iarg += 2;
+  std::vector<double> all;
+  const int n = gather(groupbit, arg[0], all);
+  std::vector<double> result((size_t) n * NR, 0.0), summary(NS, 0.0), histogram(HMAX + 1, 0.0);
+  if (comm->me == 0) {
+    const ROCKDEM::Box2D box = ROCKDEM_LMP::box2d(lmp);
+    Disks d = sorted_disks(all, n);
+    Clumps c = o.existing() ? existing_clumps(d, summary) : stamped_clumps(d, o, box, summary);
+    c.members.assign(c.nc + 1, {});
+    for (int k = 0; k < n; k++)
+      if (c.clump[k] > 0) c.members[c.clump[k]].push_back(k);
+    unwrap_members(d, c, box);
+    fill_result(d, c, o.existing(), result, summary);
+    const Bodies b = clump_bodies(d, c, summary, histogram);
+    if (!o.infile.empty()) write_infile(lmp, o.infile, c, b, (int) summary[S_NRIGID]);
   }
-  const bool cluster = (mode == CLUSTER), existing = (mode == EXISTING);
-  if (!existing && !have_radius) error->all(FLERR, "Rock/clump: keyword radius is required");
-  if (!existing && !have_seed) error->all(FLERR, "Rock/clump: keyword seed is required");
-  if (gname.empty()) gname = cluster ? "clustered" : "clumped";
-  if (gname == arg[0])
-    error->all(FLERR, "Rock/clump: group {} must differ from the command's group-ID", gname);
-  if (cluster && !infile.empty())
-    error->all(FLERR, "Rock/clump: infile is for rigid clumps, not with mode cluster");
-  const char *what = cluster ? "cluster" : "clump";
-  const char *modename = cluster ? "cluster" : (existing ? "existing" : "clump");
+  MPI_Bcast(result.data(), n * NR, MPI_DOUBLE, 0, world);
+  MPI_Bcast(summary.data(), NS, MPI_DOUBLE, 0, world);
+  MPI_Bcast(histogram.data(), HMAX + 1, MPI_DOUBLE, 0, world);
 
-  // gather the group's disks on rank 0
+  apply(result, n, groupbit, arg[0], o.gname, o.existing(),
+        (tagint) (summary[S_NCLUMPS] + summary[S_NFREE]));
+  std::string didsetup;
+  if (!o.cluster() && o.setup && summary[S_NRIGID] > 0)
+    didsetup = setup_neighbors(o.gname, summary[S_EXTENT]);
+  report(o, n, summary, histogram, didsetup);
+}
 
+/* ----------------------------------------------------------------------
+   the records of the group's disks on rank 0; returns their number (on every rank)
+------------------------------------------------------------------------- */
+
+int RockClump::gather(int groupbit, const char *gid, std::vector<double> &all)
+{
   const int nlocal = atom->nlocal;
-  int *mask = atom->mask;
-  tagint *tag = atom->tag;
+  const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double *radius = atom->radius, *rmass = atom->rmass;
-  imageint *image = atom->image;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const imageint *image = atom->image;
 
   std::vector<double> mine;
   int nmine = 0, badradius = 0;
@@ -247,218 +543,27 @@ void RockClump::command(int narg, char **arg)
   int badall = 0;
   MPI_Allreduce(&badradius, &badall, 1, MPI_INT, MPI_SUM, world);
   if (badall)
-    error->all(FLERR, "Rock/clump: {} disks of group {} have radius or mass <= 0", badall, arg[0]);
+    error->all(FLERR, "Rock/clump: {} disks of group {} have radius or mass <= 0", badall, gid);
 
-  const int me = comm->me;
-  std::vector<double> all;
   const int n = ROCKDEM_LMP::gather_records(lmp, mine, NG, all);
-  if (n == 0) error->all(FLERR, "Rock/clump: group {} has no atoms", arg[0]);
+  if (n == 0) error->all(FLERR, "Rock/clump: group {} has no atoms", gid);
+  return n;
+}
 
-  std::vector<double> result((size_t) n * NR, 0.0), summary(NS, 0.0), histogram(HMAX + 1, 0.0);
+/* ----------------------------------------------------------------------
+   apply on every rank: molecule ids, image flags, the group of rigid clump members
+------------------------------------------------------------------------- */
 
-  if (me == 0) {
-    // sort by tag: everything below is a function of the tags and coordinates only
-    std::vector<int> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return all[(size_t) a * NG + G_TAG] < all[(size_t) b * NG + G_TAG];
-    });
-    std::vector<int64_t> tg(n);
-    std::vector<double> px(n), py(n), pr(n), pm(n), pvx(n), pvy(n), pwz(n);
-    std::vector<int> pix(n), piy(n);
-    std::vector<tagint> pmol(n);
-    for (int k = 0; k < n; k++) {
-      const double *g = &all[(size_t) order[k] * NG];
-      tg[k] = (int64_t) g[G_TAG];
-      px[k] = g[G_X];
-      py[k] = g[G_Y];
-      pr[k] = g[G_R];
-      pm[k] = g[G_M];
-      pvx[k] = g[G_VX];
-      pvy[k] = g[G_VY];
-      pwz[k] = g[G_WZ];
-      pix[k] = (int) g[G_IX];
-      piy[k] = (int) g[G_IY];
-      pmol[k] = (tagint) g[G_MOL];
-    }
-    all.clear();
-    all.shrink_to_fit();
-
-    ROCKDEM::Box2D box;
-    box.px = domain->xperiodic != 0;
-    box.py = domain->yperiodic != 0;
-    box.xlo = domain->boxlo[0];
-    box.ylo = domain->boxlo[1];
-    box.lx = domain->xprd;
-    box.ly = domain->yprd;
-
-    // clump of each disk (1..nc, 0 = free) and the molecule id of each clump
-    std::vector<int> clump(n, 0);
-    std::vector<tagint> clump_mol(1, 0);
-    int nc = 0, nclumped = 0;
-    if (existing) {
-      // molecule ids shared by two or more disks of the group are clumps, in id order
-      std::vector<int> byid(n);
-      std::iota(byid.begin(), byid.end(), 0);
-      std::stable_sort(byid.begin(), byid.end(), [&](int a, int b) {
-        return pmol[a] < pmol[b];
-      });
-      for (int q = 0; q < n;) {
-        int e = q;
-        while (e < n && pmol[byid[e]] == pmol[byid[q]]) e++;
-        if (e - q >= 2 && pmol[byid[q]] > 0) {
-          nc++;
-          clump_mol.push_back(pmol[byid[q]]);
-          for (int u = q; u < e; u++) clump[byid[u]] = nc;
-          nclumped += e - q;
-        }
-        q = e;
-      }
-      summary[S_REACHED] = 1.0;
-    } else {
-      const auto contacts =
-          ROCKDEM::find_contacts(n, px.data(), py.data(), pr.data(), tg.data(), gap, box);
-      const auto res =
-          ROCKDEM::stamp_clumps(n, px.data(), py.data(), pr.data(), tg.data(), contacts, sp, box);
-      clump = res.clump;
-      nc = res.nclumps;
-      nclumped = res.nclumped;
-      for (int c = 1; c <= nc; c++) clump_mol.push_back(c);
-      summary[S_REACHED] = res.reached ? 1.0 : 0.0;
-      summary[S_PASSES] = res.passes;
-      summary[S_STAMPS] = res.stamps;
-      summary[S_NCONTACTS] = (double) contacts.size();
-      summary[S_RETAKEN] = res.retaken;
-    }
-
-    // members of each clump, in tag order
-    std::vector<std::vector<int>> members(nc + 1);
-    for (int k = 0; k < n; k++)
-      if (clump[k] > 0) members[clump[k]].push_back(k);
-
-    // unwrapped, contiguous member coordinates (anchor: the member of smallest tag)
-    std::vector<double> ux(n), uy(n);
-    for (int k = 0; k < n; k++) {
-      ux[k] = px[k] + (box.px ? pix[k] * box.lx : 0.0);
-      uy[k] = py[k] + (box.py ? piy[k] * box.ly : 0.0);
-    }
-    for (int c = 1; c <= nc; c++) {
-      const int a = members[c][0];
-      for (int k : members[c]) {
-        if (k == a) continue;
-        double dx = ux[k] - ux[a], dy = uy[k] - uy[a];
-        box.min_image(dx, dy);
-        const double tx = ux[a] + dx, ty = uy[a] + dy;
-        if (box.px) pix[k] += (int) std::lround((tx - ux[k]) / box.lx);
-        if (box.py) piy[k] += (int) std::lround((ty - uy[k]) / box.ly);
-        ux[k] = tx;
-        uy[k] = ty;
-      }
-    }
-
-    // molecule ids: clumps 1..nc, free disks nc+1.. in tag order (existing: unchanged)
-    tagint nextfree = nc;
-    int nrigid = 0, nsingle = 0, maxmembers = 0;
-    for (int c = 1; c <= nc; c++) {
-      const int sz = (int) members[c].size();
-      if (sz >= 2)
-        nrigid++;
-      else
-        nsingle++;
-      maxmembers = std::max(maxmembers, sz);
-    }
-    for (int k = 0; k < n; k++) {
-      double *o = &result[(size_t) k * NR];
-      o[R_TAG] = (double) tg[k];
-      const int c = clump[k];
-      if (existing)
-        o[R_MOL] = (double) pmol[k];
-      else
-        o[R_MOL] = (double) (c > 0 ? (tagint) c : ++nextfree);
-      o[R_IX] = pix[k];
-      o[R_IY] = piy[k];
-      o[R_RIGID] = (c > 0 && members[c].size() >= 2) ? 1.0 : 0.0;
-    }
-
-    // mass properties, statistics, infile
-    double maxextent = 0.0;
-    std::vector<ROCKDEM::DiscBody> bodies(nc + 1);
-    std::vector<ROCKDEM::DiscMomentum> moms(nc + 1);
-    for (int c = 1; c <= nc; c++) {
-      const auto &mb = members[c];
-      const int sz = (int) mb.size();
-      std::vector<double> m(sz), xx(sz), yy(sz), rr(sz), vx(sz), vy(sz), wz(sz);
-      for (int q = 0; q < sz; q++) {
-        const int k = mb[q];
-        m[q] = pm[k];
-        xx[q] = ux[k];
-        yy[q] = uy[k];
-        rr[q] = pr[k];
-        vx[q] = pvx[k];
-        vy[q] = pvy[k];
-        wz[q] = pwz[k];
-      }
-      bodies[c] = ROCKDEM::disc_body(sz, m.data(), xx.data(), yy.data(), rr.data());
-      moms[c] = ROCKDEM::disc_body_momentum(sz, m.data(), xx.data(), yy.data(), rr.data(),
-                                            vx.data(), vy.data(), wz.data(), bodies[c]);
-      for (int a = 0; a < sz; a++)
-        for (int b = a + 1; b < sz; b++)
-          maxextent = std::max(maxextent, std::hypot(xx[a] - xx[b], yy[a] - yy[b]));
-    }
-    const ROCKDEM::ClumpStats st = ROCKDEM::clump_stats(n, pr.data(), clump, nc);
-    for (int s = 1; s < (int) st.histogram.size(); s++)
-      histogram[std::min(s, HMAX)] += st.histogram[s];
-
-    summary[S_NCLUMPS] = nc;
-    summary[S_NRIGID] = nrigid;
-    summary[S_NSINGLE] = nsingle;
-    summary[S_NFREE] = n - nclumped;
-    summary[S_NCLUMPED] = nclumped;
-    summary[S_FRACTION] = double(nclumped) / n;
-    summary[S_DIAMETER] = st.clump_diameter;
-    summary[S_EXTENT] = maxextent;
-    summary[S_MAXMEMBERS] = maxmembers;
-    summary[S_MEANMEMBERS] = nc > 0 ? double(nclumped) / nc : 0.0;
-    summary[S_SHARE] = st.share;
-    summary[S_NGRAINS] = st.ngrains;
-    summary[S_GRAINDIAM] = st.grain_diameter;
-
-    if (!infile.empty()) {
-      FILE *fp = fopen(infile.c_str(), "w");
-      if (!fp)
-        error->one(FLERR, "Rock/clump: cannot open infile {}: {}", infile, utils::getsyserror());
-      fmt::print(fp,
-                 "# fix rigid/small infile written by rock/clump: {} rigid clumps of 2 or more "
-                 "disks\n"
-                 "# disc mass properties: mass = sum of member masses (overlaps not removed),\n"
-                 "# izz = sum(m R^2/2 + m d^2), ixx, iyy = sum(m R^2/4 + m dy^2, dx^2), ixy = "
-                 "-sum(m dx dy)\n"
-                 "# id mass xcm ycm zcm ixx iyy izz ixy ixz iyz vxcm vycm vzcm lx ly lz ixcm "
-                 "iycm izcm\n{}\n",
-                 nrigid, nrigid);
-      for (int c = 1; c <= nc; c++) {
-        if (members[c].size() < 2) continue;
-        const auto &b = bodies[c];
-        const auto &p = moms[c];
-        fmt::print(fp,
-                   "{} {:.17g} {:.17g} {:.17g} 0 {:.17g} {:.17g} {:.17g} {:.17g} 0 0 "
-                   "{:.17g} {:.17g} 0 0 0 {:.17g} 0 0 0\n",
-                   clump_mol[c], b.mass, b.xc, b.yc, b.ixx, b.iyy, b.izz, b.ixy, p.vx, p.vy, p.lz);
-      }
-      fclose(fp);
-    }
-  }
-
-  MPI_Bcast(result.data(), n * NR, MPI_DOUBLE, 0, world);
-  MPI_Bcast(summary.data(), NS, MPI_DOUBLE, 0, world);
-  MPI_Bcast(histogram.data(), HMAX + 1, MPI_DOUBLE, 0, world);
-
-  // apply: molecule ids, image flags, group of rigid clump members
-
+void RockClump::apply(const std::vector<double> &result, int n, int groupbit, const char *gid,
+                      const std::string &gname, bool existing, tagint maxid)
+{
+  const int nlocal = atom->nlocal;
+  int *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  imageint *image = atom->image;
   int jgroup = group->find_or_create(gname.c_str());
   const int jbit = group->bitmask[jgroup];
   tagint *molecule = atom->molecule;
-  const tagint maxid = (tagint) (summary[S_NCLUMPS] + summary[S_NFREE]);
   int collide = 0;
   for (int i = 0; i < nlocal; i++) {
     mask[i] &= ~jbit;
@@ -475,17 +580,22 @@ void RockClump::command(int narg, char **arg)
   }
   int collideall = 0;
   MPI_Allreduce(&collide, &collideall, 1, MPI_INT, MPI_SUM, world);
-  if (collideall && me == 0)
+  if (collideall && comm->me == 0)
     error->warning(FLERR,
                    "Rock/clump: {} atoms outside group {} have molecule ids in 1..{} that "
                    "rock/clump assigned",
-                   collideall, arg[0], maxid);
+                   collideall, gid, maxid);
+}
 
-  // intra-clump exclusion and a ghost cutoff spanning a clump, for fix rigid/small
+/* ----------------------------------------------------------------------
+   for fix rigid/small: intra-clump exclusion and a ghost cutoff spanning a clump; returns
+   the commands it gave
+------------------------------------------------------------------------- */
 
-  const double extent = summary[S_EXTENT];
+std::string RockClump::setup_neighbors(const std::string &gname, double extent)
+{
   std::string didsetup;
-  if (!cluster && setup && summary[S_NRIGID] > 0) {
+  {
     input->one(fmt::format("neigh_modify exclude molecule/intra {}", gname));
     didsetup = fmt::format("neigh_modify exclude molecule/intra {}", gname);
     const double need = extent + neighbor->skin;
@@ -494,16 +604,23 @@ void RockClump::command(int narg, char **arg)
         input->one(fmt::format("comm_modify cutoff {:.10g}", need));
         didsetup += fmt::format("; comm_modify cutoff {:.10g}", need);
       }
-    } else if (me == 0) {
+    } else if (comm->me == 0) {
       error->warning(FLERR,
                      "Rock/clump: comm_modify mode multi: set a ghost cutoff of at least {} for "
                      "the clumps yourself",
                      need);
     }
   }
+  return didsetup;
+}
 
-  // results as internal variables, and the summary
+/* ----------------------------------------------------------------------
+   results as internal variables, and the summary in the log
+------------------------------------------------------------------------- */
 
+void RockClump::report(const Options &o, int n, const std::vector<double> &summary,
+                       const std::vector<double> &histogram, const std::string &didsetup)
+{
   const std::vector<std::pair<const char *, double>> vars = {
       {"rock_clump_n", summary[S_NCLUMPS]},
       {"rock_clump_rigid", summary[S_NRIGID]},
@@ -526,44 +643,45 @@ void RockClump::command(int narg, char **arg)
   if (hist.empty()) hist = "none";
   input->variable->set(fmt::format("rock_clump_histogram string {}", hist));
 
-  if (me == 0) {
+  if (comm->me == 0) {
     std::string msg;
-    if (existing)
+    if (o.existing())
       msg = fmt::format(
           "rock/clump (existing mode): {} disks, {} clumps from their molecule ids ({} of 2 or "
           "more disks in group {}; mean {:.3g}, max {} disks), {} free disks\n"
           "  clumped fraction {:.6g}\n",
-          n, (bigint) summary[S_NCLUMPS], (bigint) summary[S_NRIGID], gname, summary[S_MEANMEMBERS],
-          (bigint) summary[S_MAXMEMBERS], (bigint) summary[S_NFREE], summary[S_FRACTION]);
+          n, (bigint) summary[S_NCLUMPS], (bigint) summary[S_NRIGID], o.gname,
+          summary[S_MEANMEMBERS], (bigint) summary[S_MAXMEMBERS], (bigint) summary[S_NFREE],
+          summary[S_FRACTION]);
     else
       msg = fmt::format(
           "rock/clump ({} mode): {} disks, {} contacts, {} {}s ({} of one disk, {} of 2 or more "
           "disks in group {}; mean {:.3g}, max {} disks), {} free disks\n"
           "  clumped fraction {:.6g} (target {:.6g}{}), {} passes, {} stamps\n",
-          modename, n, (bigint) summary[S_NCONTACTS], (bigint) summary[S_NCLUMPS], what,
-          (bigint) summary[S_NSINGLE], (bigint) summary[S_NRIGID], gname, summary[S_MEANMEMBERS],
-          (bigint) summary[S_MAXMEMBERS], (bigint) summary[S_NFREE], summary[S_FRACTION], sp.target,
-          summary[S_REACHED] > 0.0 ? ", reached" : ", NOT reached", (bigint) summary[S_PASSES],
-          (bigint) summary[S_STAMPS]);
+          o.modename(), n, (bigint) summary[S_NCONTACTS], (bigint) summary[S_NCLUMPS], o.what(),
+          (bigint) summary[S_NSINGLE], (bigint) summary[S_NRIGID], o.gname, summary[S_MEANMEMBERS],
+          (bigint) summary[S_MAXMEMBERS], (bigint) summary[S_NFREE], summary[S_FRACTION],
+          o.sp.target, summary[S_REACHED] > 0.0 ? ", reached" : ", NOT reached",
+          (bigint) summary[S_PASSES], (bigint) summary[S_STAMPS]);
     msg += fmt::format(
         "  mean {} diameter {:.6g} (area-equivalent 2 sqrt(sum R^2)), largest centre span "
         "{:.6g}\n",
-        what, summary[S_DIAMETER], extent);
+        o.what(), summary[S_DIAMETER], summary[S_EXTENT]);
     msg += fmt::format(
         "  grains (2 or more disks): {}, holding a share {:.6g} of the disks, mean grain "
         "diameter {:.6g}\n  {} sizes (disks:count) {}\n",
-        (bigint) summary[S_NGRAINS], summary[S_SHARE], summary[S_GRAINDIAM], what, hist);
-    if (!existing)
+        (bigint) summary[S_NGRAINS], summary[S_SHARE], summary[S_GRAINDIAM], o.what(), hist);
+    if (!o.existing())
       msg += fmt::format(
           "  order {}, retake {}{}{}\n",
-          sp.order == ROCKDEM::StampParams::RANDOM ? "random" : "tag", sp.retake ? "yes" : "no",
-          sp.max_members > 0 ? fmt::format(", at most {} disks a clump", sp.max_members) : "",
-          sp.retake ? fmt::format(", {} disks retaken", (bigint) summary[S_RETAKEN]) : "");
-    if (!infile.empty()) msg += fmt::format("  wrote fix rigid/small infile {}\n", infile);
+          o.sp.order == ROCKDEM::StampParams::RANDOM ? "random" : "tag", o.sp.retake ? "yes" : "no",
+          o.sp.max_members > 0 ? fmt::format(", at most {} disks a clump", o.sp.max_members) : "",
+          o.sp.retake ? fmt::format(", {} disks retaken", (bigint) summary[S_RETAKEN]) : "");
+    if (!o.infile.empty()) msg += fmt::format("  wrote fix rigid/small infile {}\n", o.infile);
     if (!didsetup.empty()) msg += "  set " + didsetup + "\n";
     utils::logmesg(lmp, msg);
     if (summary[S_REACHED] == 0.0)
       error->warning(FLERR, "Rock/clump: clumped fraction {:.6g} is below the target {:.6g}",
-                     summary[S_FRACTION], sp.target);
+                     summary[S_FRACTION], o.sp.target);
   }
 }

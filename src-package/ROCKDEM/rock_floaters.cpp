@@ -34,28 +34,54 @@ using namespace LAMMPS_NS;
 namespace {
 enum { G_TAG, G_X, G_Y, G_R, G_IN, NG };
 enum { S_FOUND, S_GROWN, S_LEFT, S_MAXG, S_AFTER, NS };
+
+/* ----------------------------------------------------------------------
+   on rank 0: the gathered disks in tag order through the kernel; result = tag, x, y, radius
+   per disk, summary = the counts
+------------------------------------------------------------------------- */
+
+void grow_on_root(const std::vector<double> &all, int n, const ROCKDEM::FloaterParams &fp,
+                  const ROCKDEM::Box2D &box, std::vector<double> &result,
+                  std::vector<double> &summary)
+{
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return all[(size_t) a * NG + G_TAG] < all[(size_t) b * NG + G_TAG];
+  });
+  std::vector<double> px(n), py(n), pr(n);
+  std::vector<char> grow(n);
+  for (int k = 0; k < n; k++) {
+    const double *g = &all[(size_t) order[k] * NG];
+    px[k] = g[G_X];
+    py[k] = g[G_Y];
+    pr[k] = g[G_R];
+    grow[k] = g[G_IN] > 0.0;
+    result[4 * k] = g[G_TAG];
+  }
+  const auto res = ROCKDEM::grow_floaters(n, px.data(), py.data(), pr.data(), grow, fp, box);
+  summary[S_FOUND] = res.floaters;
+  summary[S_GROWN] = res.grown;
+  summary[S_LEFT] = res.left;
+  summary[S_MAXG] = res.max_rel_growth;
+  summary[S_AFTER] = ROCKDEM::count_floaters(n, px.data(), py.data(), pr.data(), grow, fp, box);
+  for (int k = 0; k < n; k++) {
+    result[4 * k + 1] = px[k];
+    result[4 * k + 2] = py[k];
+    result[4 * k + 3] = pr[k];
+  }
+}
+
 }    // namespace
 
 RockFloaters::RockFloaters(LAMMPS *lmp) : Command(lmp) {}
 
 /* ----------------------------------------------------------------------
-   rock/floaters group-ID [contacts N] [overlap F] [max G] [box xlo xhi ylo yhi]
+   the keywords after the group: contacts N, overlap F, max F, box xlo xhi ylo yhi
 ------------------------------------------------------------------------- */
 
-void RockFloaters::command(int narg, char **arg)
+ROCKDEM::FloaterParams RockFloaters::parse(int narg, char **arg)
 {
-  if (domain->box_exist == 0)
-    error->all(FLERR, "Rock/floaters command before simulation box is defined");
-  if (narg < 1) utils::missing_cmd_args(FLERR, "rock/floaters", error);
-  if (domain->dimension != 2)
-    error->all(FLERR, "Rock/floaters requires a 2d simulation (dimension 2)");
-  if (!atom->radius_flag || !atom->rmass_flag)
-    error->all(FLERR,
-               "Rock/floaters requires atom attributes radius and rmass (atom_style sphere)");
-  const int igroup = group->find(arg[0]);
-  if (igroup < 0) error->all(FLERR, "Rock/floaters: group {} does not exist", arg[0]);
-  const int groupbit = group->bitmask[igroup];
-
   ROCKDEM::FloaterParams fp;
   int iarg = 1;
   while (iarg < narg) {
@@ -100,6 +126,29 @@ void RockFloaters::command(int narg, char **arg)
     }
   }
 
+  return fp;
+}
+
+/* ----------------------------------------------------------------------
+   rock/floaters group-ID [contacts N] [overlap F] [max G] [box xlo xhi ylo yhi]
+------------------------------------------------------------------------- */
+
+void RockFloaters::command(int narg, char **arg)
+{
+  if (domain->box_exist == 0)
+    error->all(FLERR, "Rock/floaters command before simulation box is defined");
+  if (narg < 1) utils::missing_cmd_args(FLERR, "rock/floaters", error);
+  if (domain->dimension != 2)
+    error->all(FLERR, "Rock/floaters requires a 2d simulation (dimension 2)");
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR,
+               "Rock/floaters requires atom attributes radius and rmass (atom_style sphere)");
+  const int igroup = group->find(arg[0]);
+  if (igroup < 0) error->all(FLERR, "Rock/floaters: group {} does not exist", arg[0]);
+  const int groupbit = group->bitmask[igroup];
+
+  const ROCKDEM::FloaterParams fp = parse(narg, arg);
+
   // gather every disk on rank 0 (all disks are neighbours; only the group's grow)
   const int nlocal = atom->nlocal;
   std::vector<double> mine;
@@ -120,41 +169,7 @@ void RockFloaters::command(int narg, char **arg)
 
   // per disk in tag order: tag, new centre and radius
   std::vector<double> result(4 * (size_t) n, 0.0), summary(NS, 0.0);
-  if (me == 0) {
-    std::vector<int> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return all[(size_t) a * NG + G_TAG] < all[(size_t) b * NG + G_TAG];
-    });
-    std::vector<double> px(n), py(n), pr(n);
-    std::vector<char> grow(n);
-    for (int k = 0; k < n; k++) {
-      const double *g = &all[(size_t) order[k] * NG];
-      px[k] = g[G_X];
-      py[k] = g[G_Y];
-      pr[k] = g[G_R];
-      grow[k] = g[G_IN] > 0.0;
-      result[4 * k] = g[G_TAG];
-    }
-    ROCKDEM::Box2D box;
-    box.px = domain->xperiodic != 0;
-    box.py = domain->yperiodic != 0;
-    box.xlo = domain->boxlo[0];
-    box.ylo = domain->boxlo[1];
-    box.lx = domain->xprd;
-    box.ly = domain->yprd;
-    const auto res = ROCKDEM::grow_floaters(n, px.data(), py.data(), pr.data(), grow, fp, box);
-    summary[S_FOUND] = res.floaters;
-    summary[S_GROWN] = res.grown;
-    summary[S_LEFT] = res.left;
-    summary[S_MAXG] = res.max_rel_growth;
-    summary[S_AFTER] = ROCKDEM::count_floaters(n, px.data(), py.data(), pr.data(), grow, fp, box);
-    for (int k = 0; k < n; k++) {
-      result[4 * k + 1] = px[k];
-      result[4 * k + 2] = py[k];
-      result[4 * k + 3] = pr[k];
-    }
-  }
+  if (me == 0) { grow_on_root(all, n, fp, ROCKDEM_LMP::box2d(lmp), result, summary); }
   MPI_Bcast(result.data(), 4 * n, MPI_DOUBLE, 0, world);
   MPI_Bcast(summary.data(), NS, MPI_DOUBLE, 0, world);
 

@@ -13,12 +13,17 @@ CommandStyle(rock/floaters,RockFloaters);
 
 #include "command.h"
 
+#include "physics/floaters.h"
+
 namespace LAMMPS_NS {
 
 class RockFloaters : public Command {
  public:
   RockFloaters(class LAMMPS *);
   void command(int, char **) override;
+
+ private:
+  ROCKDEM::FloaterParams parse(int narg, char **arg);
 };
 
 }    // namespace LAMMPS_NS

@@ -8,7 +8,10 @@
 #define LMP_ROCK_GATHER_H
 
 #include "comm.h"
+#include "domain.h"
 #include "lammps.h"
+
+#include "physics/clump.h"
 
 #include <algorithm>
 #include <mpi.h>
@@ -55,6 +58,20 @@ inline int find_tag(const std::vector<double> &table, int n, int stride, int at,
       hi = mid - 1;
   }
   return -1;
+}
+
+// the simulation box as the gathering kernels see it (xy plane, periodic flags)
+inline ROCKDEM::Box2D box2d(LAMMPS_NS::LAMMPS *lmp)
+{
+  const LAMMPS_NS::Domain *domain = lmp->domain;
+  ROCKDEM::Box2D box;
+  box.px = domain->xperiodic != 0;
+  box.py = domain->yperiodic != 0;
+  box.xlo = domain->boxlo[0];
+  box.ylo = domain->boxlo[1];
+  box.lx = domain->xprd;
+  box.ly = domain->yprd;
+  return box;
 }
 
 }    // namespace ROCKDEM_LMP

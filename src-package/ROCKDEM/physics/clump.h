@@ -427,6 +427,12 @@ inline ClumpStats clump_stats(int n, const double *r, const std::vector<int> &cl
 // (contiguous) centres. Disc inertia: 1/2 m R^2 about z, 1/4 m R^2 about in-plane axes.
 // Tensor as fix rigid/small stores it: ixx = sum(m R^2/4 + m dy^2), iyy = sum(m R^2/4 + m dx^2),
 // izz = sum(m R^2/2 + m (dx^2 + dy^2)), ixy = -sum(m dx dy), ixz = iyz = 0.
+// a member disc's share of its body's polar moment about the centroid, (dx, dy) away from it
+inline double disc_member_izz(double m, double r, double dx, double dy)
+{
+  return 0.5 * (m * r * r) + m * (dx * dx + dy * dy);
+}
+
 struct DiscBody {
   double mass = 0.0, xc = 0.0, yc = 0.0;
   double ixx = 0.0, iyy = 0.0, izz = 0.0, ixy = 0.0;
@@ -451,7 +457,7 @@ inline DiscBody disc_body(int n, const double *m, const double *x, const double 
     const double mr2 = m[k] * r[k] * r[k];
     b.ixx += 0.25 * mr2 + m[k] * dy * dy;
     b.iyy += 0.25 * mr2 + m[k] * dx * dx;
-    b.izz += 0.5 * mr2 + m[k] * (dx * dx + dy * dy);
+    b.izz += disc_member_izz(m[k], r[k], dx, dy);
     b.ixy -= m[k] * dx * dy;
   }
   return b;

@@ -27,16 +27,39 @@ struct ContactLaw {
   double mu = 0.0;   // friction coefficient
 };
 
-// contact between balls of modulus ec1, ec2 and stiffness ratios r1, r2, thickness t:
-// ball stiffness kn_ball = 2 t Ec, ks_ball = kn_ball / ratio, in series; mu = min(mu1, mu2)
+// a ball's properties (pair_coeff I I): modulus Ec, stiffness ratio kn/ks, friction
+struct Ball {
+  double emod = 0.0;
+  double ratio = 0.0;
+  double mu = 0.0;
+};
+
+// a ball's own springs at thickness t: kn_ball = 2 t Ec, ks_ball = kn_ball / ratio
+inline ContactLaw ball_springs(double t, const Ball &b)
+{
+  ContactLaw c;
+  c.kn = 2.0 * t * b.emod;
+  c.ks = c.kn / b.ratio;
+  c.mu = b.mu;
+  return c;
+}
+
+// contact between balls 1 and 2 of thickness t: ball springs in series, mu = min(mu1, mu2)
+inline ContactLaw contact_from_balls(double t, const Ball &b1, const Ball &b2)
+{
+  const ContactLaw s1 = ball_springs(t, b1), s2 = ball_springs(t, b2);
+  ContactLaw c;
+  c.kn = series(s1.kn, s2.kn);
+  c.ks = series(s1.ks, s2.ks);
+  c.mu = std::min(s1.mu, s2.mu);
+  return c;
+}
+
+// the same from the balls' moduli ec1, ec2, stiffness ratios r1, r2 and frictions
 inline ContactLaw contact_from_balls(double t, double ec1, double ratio1, double mu1, double ec2,
                                      double ratio2, double mu2)
 {
-  ContactLaw c;
-  c.kn = series(2.0 * t * ec1, 2.0 * t * ec2);
-  c.ks = series(2.0 * t * ec1 / ratio1, 2.0 * t * ec2 / ratio2);
-  c.mu = std::min(mu1, mu2);
-  return c;
+  return contact_from_balls(t, Ball{ec1, ratio1, mu1}, Ball{ec2, ratio2, mu2});
 }
 
 // normal force, compression only
