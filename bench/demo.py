@@ -4,6 +4,7 @@ bench/results/demo.json (seconds, disks, set, specimen size). The demo itself wr
 timing into its own output folder only, so that running it leaves the repository as it was.
 
 Run with `tools/rockdem bench demo` (the environment of `tools/rockdem env` is set)."""
+import argparse
 import json
 import shutil
 import sys
@@ -17,6 +18,7 @@ from rockdem_tools import calibrate  # noqa: E402
 
 
 def main():
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args()
     tmp = Path(tempfile.mkdtemp(prefix="rockdem-bench-demo-"))
     try:
         calibrate.demo(out=tmp / "demo")

@@ -3,6 +3,7 @@
 (load-ratio control), plus the wall-force bookkeeping check. Writes bench/results/walls.json.
 
 Run with `tools/rockdem bench walls` (the environment of `tools/rockdem env` is set)."""
+import argparse
 import json
 import sys
 import tempfile
@@ -20,6 +21,7 @@ import test_wall as walls                  # noqa: E402
 
 
 def main():
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args()
     out = {"benchmark": "walls"}
     t0 = time.time()
     with tempfile.TemporaryDirectory() as tmp:
