@@ -7,13 +7,11 @@ load_ratio_max_rel_dev, steps, seconds). Options: --set, --L, --h, --notch-h, --
 (comma-separated, Pa), --seed, --np."""
 import argparse
 import json
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 from rockdem_tools import beam, runner   # noqa: E402
 
 

@@ -10,12 +10,10 @@ same --work folder. Options: --set, --L, --h, --seed, --np, --dsig, --work, --ou
 import argparse
 import json
 import re
-import sys
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 from rockdem_tools import beam, runner   # noqa: E402
 
 

@@ -36,8 +36,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "integration"))
-import circle_decks as cd  # noqa: E402
+from rockdem_tools import circle_decks as cd  # noqa: E402
 
 RESULTS = ROOT / "bench" / "results"
 COL = {name: k for k, name in enumerate(cd.COLUMNS)}

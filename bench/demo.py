@@ -7,12 +7,10 @@ Run with `tools/rockdem bench demo` (the environment of `tools/rockdem env` is s
 import argparse
 import json
 import shutil
-import sys
 import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 
 from rockdem_tools import calibrate  # noqa: E402
 

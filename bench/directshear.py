@@ -7,13 +7,11 @@ Run with `tools/rockdem bench directshear` (optionally --width in metres, --sigm
 wall times."""
 import argparse
 import json
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 from rockdem_tools import directshear as ds   # noqa: E402
 
 

@@ -5,12 +5,10 @@ Run with `tools/rockdem bench genesis` (optionally --width/--height in metres, -
 import argparse
 import json
 import re
-import sys
 import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 from rockdem_tools import runner   # noqa: E402
 
 

@@ -17,13 +17,11 @@ Run with `tools/rockdem bench pareto [--only dt_safety|damping] [--width W --hei
 import argparse
 import json
 import importlib.util
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 from rockdem_tools import io, runner   # noqa: E402
 
 RESULTS = ROOT / "bench" / "results"

@@ -10,13 +10,11 @@ A set other than sulfaset-clumped writes quasistatic-<set>.json and pareto-plate
 so that the committed sulfaset-clumped figures stay."""
 import argparse
 import json
-import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 from rockdem_tools import report, runner   # noqa: E402
 
 

@@ -27,10 +27,9 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "integration"))
 
-from conftest import run_lammps    # noqa: E402
-from decks import header, two_disks    # noqa: E402
+from rockdem_tools.runner import run_lammps    # noqa: E402
+from rockdem_tools.decks import header, two_disks    # noqa: E402
 
 EC = 1.4e9
 BIG = 1e100    # the styles' largest modulus, stiffness ratio or strength (physics/contact.h)

@@ -27,7 +27,6 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "bench"))
 import bond as B    # noqa: E402  (specimen, material, command line and log parser)
 
 RESULTS = ROOT / "bench" / "results"

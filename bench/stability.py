@@ -22,7 +22,6 @@ Run with `tools/rockdem bench stability [--steps N] [--nx N --ny N]`."""
 import argparse
 import json
 import math
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -30,10 +29,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "integration"))
 
-from conftest import run_lammps    # noqa: E402
-from decks import header           # noqa: E402
+from rockdem_tools.runner import run_lammps    # noqa: E402
+from rockdem_tools.decks import header           # noqa: E402
 
 A = 0.5e-3          # disk diameter = lattice spacing
 EC = 1.4e9

@@ -19,13 +19,11 @@ Writes bench/results/sweep.json. Run with `tools/rockdem bench sweep`.
 import argparse
 import json
 import os
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 from rockdem_tools import sweep   # noqa: E402
 
 SPEC = """study: bench_sweep

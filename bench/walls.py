@@ -5,7 +5,6 @@
 Run with `tools/rockdem bench walls` (the environment of `tools/rockdem env` is set)."""
 import argparse
 import json
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -13,11 +12,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "integration"))
 
-from conftest import run_lammps            # noqa: E402
-import test_loadratio as beam              # noqa: E402
-import test_wall as walls                  # noqa: E402
+from rockdem_tools.runner import run_lammps            # noqa: E402
+from rockdem_tools import wall_decks as walls    # noqa: E402
 
 
 def main():
@@ -42,7 +39,7 @@ def main():
         out["servo_axial_over_sigma3"] = float(0.5 * (th["f_top[10]"][-1] + th["f_bot[10]"][-1])
                                                / sigma3)
 
-        th = run_lammps(beam.beam_deck(), tmp / "beam").thermo()
+        th = run_lammps(walls.loadratio_beam_deck(), tmp / "beam").thermo()
         loaded = th["f_lr[1]"] >= 5 * 2e4
         ratio = th["f_lr[5]"][loaded]
         out["load_ratio_target"] = 3.0

@@ -4,11 +4,11 @@ Tests run through `tools/rockdem test`, which exports ROCKDEM_LMP (the LAMMPS bi
 LAMMPS_PLUGIN_PATH (our plugin) and the Open MPI root permissions.
 """
 import os
-import re
-import subprocess
 from pathlib import Path
 
 import pytest
+
+from rockdem_tools import runner
 
 ROOT = Path(__file__).resolve().parents[2]
 LMP = os.environ.get("ROCKDEM_LMP")
@@ -19,62 +19,10 @@ def _require_env():
         pytest.fail("ROCKDEM_LMP is not set: run the suite with `tools/rockdem test`")
 
 
-class LammpsResult:
-    def __init__(self, proc, workdir):
-        self.returncode = proc.returncode
-        self.stdout = proc.stdout
-        self.stderr = proc.stderr
-        self.output = proc.stdout + proc.stderr
-        self.dir = Path(workdir)
-
-    def thermo(self, run_index=-1):
-        """Thermo table of one run (default the last) as a dict of numpy arrays."""
-        import numpy as np
-        blocks = []
-        lines = self.stdout.splitlines()
-        k = 0
-        while k < len(lines):
-            if lines[k].split()[:1] == ["Step"]:
-                header = lines[k].split()
-                rows = []
-                k += 1
-                while k < len(lines) and not lines[k].startswith("Loop time"):
-                    parts = lines[k].split()
-                    if len(parts) == len(header):
-                        try:
-                            rows.append([float(p) for p in parts])
-                        except ValueError:
-                            pass
-                    k += 1
-                blocks.append((header, np.array(rows)))
-            k += 1
-        header, data = blocks[run_index]
-        return {h: data[:, c] for c, h in enumerate(header)}
-
-    def error_message(self):
-        m = re.search(r"ERROR(?: on proc \d+)?: (.*)", self.output)
-        return m.group(1) if m else None
-
-
 def run_lammps(deck, workdir, np_ranks=1, variables=None, timeout=600, check=True):
-    """Write `deck` to workdir/in.deck and run it; returns a LammpsResult."""
+    """rockdem_tools.runner.run_lammps, after checking the environment."""
     _require_env()
-    workdir = Path(workdir)
-    workdir.mkdir(parents=True, exist_ok=True)
-    (workdir / "in.deck").write_text(deck)
-    cmd = [LMP, "-in", "in.deck", "-log", "none", "-echo", "screen"]
-    for k, v in (variables or {}).items():
-        cmd += ["-var", k, str(v)]
-    if np_ranks > 1:
-        cmd = ["mpirun", "-np", str(np_ranks), "--oversubscribe"] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMP_NUM_THREADS="1")
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
-                          env=env)
-    res = LammpsResult(proc, workdir)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"LAMMPS failed (rc {proc.returncode}):\n{res.output[-4000:]}")
-    return res
+    return runner.run_lammps(deck, workdir, np_ranks, variables, timeout, check)
 
 
 @pytest.fixture

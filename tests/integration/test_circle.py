@@ -20,8 +20,8 @@ import math
 import numpy as np
 import pytest
 
-import circle_decks as cd
-from circle_decks import A, LX, LY
+from rockdem_tools import circle_decks as cd
+from rockdem_tools.circle_decks import A, LX, LY
 
 R = 5 * A   # measurement circle radius: 5 disk diameters
 # interior circles and two straddling the periodic x and y boundaries
@@ -289,7 +289,7 @@ compute bad all rock/circle {args}
 def servo_block(monkeypatch):
     """test_wall's servo-confined hexagonal block at 24 x 41 disks: (module, a, row height h,
     lattice width W, height H)."""
-    import test_wall as tw
+    from rockdem_tools import wall_decks as tw
     monkeypatch.setattr(tw, "NXS", 24)
     monkeypatch.setattr(tw, "NYS", 41)
     a = tw.A

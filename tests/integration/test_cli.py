@@ -3,7 +3,6 @@ the Python package, every benchmark), and each of them, given an argument it doe
 stops with a one-line error and a non-zero exit status, never a traceback."""
 import re
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -17,7 +16,6 @@ BENCHES = sorted(p.stem for p in (ROOT / "bench").glob("*.py"))
 
 
 def tool_subcommands():
-    sys.path.insert(0, str(ROOT / "tools"))
     from rockdem_tools.__main__ import build_parser
     parser = build_parser()
     sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from decks import header
+from rockdem_tools.decks import header
 
 RHO = 2650.0
 EC = 1.4e9

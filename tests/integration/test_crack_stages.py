@@ -6,14 +6,12 @@ Only test_gauges_example needs LAMMPS (the `lmp` fixture of conftest.py).
 """
 import json
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
 
 from rockdem_tools import ToolError    # noqa: E402
 from rockdem_tools import cracks as ck    # noqa: E402
@@ -328,12 +326,8 @@ def test_plot_stage_curve(tmp_path, stages):
 # ------------------------------------------------------------------------------- gauges (LAMMPS)
 
 def results(text):
-    out = {}
-    for line in text.splitlines():
-        w = line.split()
-        if len(w) == 3 and w[0] == "RESULT":
-            out[w[1]] = float(w[2])
-    return out
+    from rockdem_tools.io import results_of
+    return results_of(text.splitlines())
 
 
 def test_gauges_example(lmp):

@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from decks import header, two_disks
+from rockdem_tools.decks import header, two_disks
 
 R = 1.0e-3
 RHO = 2650.0

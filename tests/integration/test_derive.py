@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
 
 from rockdem_tools import ToolError    # noqa: E402
 from rockdem_tools import envelope as env    # noqa: E402

@@ -70,7 +70,7 @@ def shell(cmd, cwd, timeout=900):
 
 def joined(text):
     """The block's commands: continuation lines joined, comments and blank lines dropped."""
-    text = re.sub(r"\\\n\s*", " ", text)
+    text = re.sub(r"\s*\\\n\s*", " ", text)
     cmds = []
     for line in text.splitlines():
         line = re.sub(r"\s+#.*$", "", line).strip()
@@ -147,6 +147,11 @@ def work(tmp_path_factory):
     return tmp_path_factory.mktemp("docs")
 
 
+# the substitutions that matched a command, per entry: one that matches nothing would leave
+# the full-size command to run (minutes instead of seconds), a test bug
+MATCHED = {}
+
+
 def _run_block(f, n, lang, text, work):
     kind = HANDLED[first(text)]
     if kind[0] == "skip":
@@ -163,7 +168,10 @@ def _run_block(f, n, lang, text, work):
                            text=True, timeout=120)
         assert r.returncode == 0, f"{f}:{n}: {r.stderr[-2000:]}"
     else:
-        for cmd in joined(text):
+        cmds = joined(text)
+        MATCHED.setdefault(first(text), set()).update(
+            a for a, _ in kind[1] if any(a in c for c in cmds))
+        for cmd in cmds:
             shell(short(cmd, kind[1]), work)
 
 
@@ -192,6 +200,10 @@ def test_the_blocks_run(work):
         _run_block(f, n, lang, text, work)
         ran += 1
     assert ran >= 12
+    unused = {k: [a for a, _ in v[1] if a not in MATCHED.get(k, set())]
+              for k, v in HANDLED.items() if v[0] == "run"}
+    unused = {k: v for k, v in unused.items() if v}
+    assert not unused, f"substitutions that match no command of their blocks: {unused}"
     # what the blocks promise is there
     for p in ("demo/report.md", "demo/demo.json", "plate.restart", "spec/specimen.restart",
               "braz/timeseries.txt", "bx2/timeseries.txt", "out/report.md",

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from decks import bond_all, header
+from rockdem_tools.decks import bond_all, header
 
 A = 0.002
 NX, NY = 12, 14     # NY even: the hex lattice is periodic in y over NY rows

@@ -8,7 +8,7 @@ import subprocess
 
 import pytest
 
-from decks import header, two_disks
+from rockdem_tools.decks import header, two_disks
 
 EC = 1.4e9
 GOOD_PAIR = f"pair_style rock/contact\npair_coeff * * {EC} 2.5 0.5\n"

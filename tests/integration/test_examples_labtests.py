@@ -6,7 +6,6 @@ regenerate the logs with
   tools/rockdem lmp -in examples/labtests/in.NAME -log examples/labtests/log.NAME.ref
 and say why in the commit."""
 import math
-import re
 
 import pytest
 
@@ -70,13 +69,7 @@ def check_figures(run_dir, log, outdir, captured):
 
 
 def results(text):
-    out = {}
-    for k, v in re.findall(r"^RESULT (\S+) (\S+)\s*$", text, re.M):
-        try:
-            out[k] = float(v)
-        except ValueError:
-            out[k] = v
-    return out
+    return rio.results_of(text.splitlines())
 
 
 @pytest.mark.parametrize("name", ["ucs", "biaxial", "brazilian"])

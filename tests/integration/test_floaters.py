@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from test_clump import DUMP_ATOMS, EC, KRATIO, RHO, packing_data, packing_deck, read_dump_atoms
-from decks import header
+from rockdem_tools.decks import header
 
 
 def loose_packing(path, seed=5):

@@ -12,7 +12,7 @@ import math
 
 import pytest
 
-from decks import bond_all, header, hex_lattice
+from rockdem_tools.decks import bond_all, header, hex_lattice
 
 A = 0.002            # disk diameter = lattice spacing
 NX, NY = 24, 37

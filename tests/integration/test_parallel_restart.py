@@ -5,7 +5,7 @@ uninterrupted run: same crack records, same positions to round-off."""
 import numpy as np
 import pytest
 
-from decks import bond_all, header
+from rockdem_tools.decks import bond_all, header
 
 A = 0.002          # disk diameter and chain spacing
 NCHAIN, NDISK = 8, 16

@@ -5,7 +5,7 @@ F = kn A delta and M = kn I theta within 0.5 %."""
 import numpy as np
 import pytest
 
-from decks import header, two_disks
+from rockdem_tools.decks import header, two_disks
 
 R = 1.0e-3
 EC = 1.4e9          # bond and contact modulus

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from decks import header, two_disks
+from rockdem_tools.decks import header, two_disks
 
 # a record with several local maxima and a tie: s(t) = t sin(t / 37) + 0 at t = 0
 RECORD = "variable s equal (step*sin(step/37.0))\nvariable c equal step*2\n"

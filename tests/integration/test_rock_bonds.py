@@ -3,7 +3,7 @@ disks of one clump, never twice; the same bond set on 1 and 2 ranks."""
 import numpy as np
 import pytest
 
-from decks import header
+from rockdem_tools.decks import header
 
 A = 0.002
 

@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from decks import header
+from rockdem_tools.decks import header
 
 R = 1.0e-3
 RHO = 2650.0

@@ -12,7 +12,6 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
 from rockdem_tools import ToolError, sweep  # noqa: E402
 
 TINY = """study: tiny

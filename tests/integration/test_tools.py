@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
 
 from rockdem_tools import ToolError    # noqa: E402
 from rockdem_tools import cracks as ck    # noqa: E402
@@ -540,3 +539,17 @@ def test_demo_writes_only_into_its_folder(tmp_path, monkeypatch):
     rec = _json.loads((tmp_path / "results" / "demo" / "demo.json").read_text())
     assert rec["disks"] == 1216 and rec["seconds"] >= 0
     assert status() == before
+
+
+def test_calibration_targets_come_from_their_data_file(tmp_path):
+    from rockdem_tools import report
+    assert report.TARGETS["sulfaset-clumped"]["reference"]["sigma_c_MPa"] == 12.27
+    assert report.TARGETS["sulfaset-clumped"]["acceptance"]["phi_deg"] == ["abs", 3.0, "reference"]
+    bad = tmp_path / "targets.yaml"
+    bad.write_text("myset:\n  lab: {}\n  reference: {}\n  notes: ''\n"
+                   "  acceptance:\n    sigma_c_MPa: [within, 0.1, lab]\n")
+    with pytest.raises(ToolError, match=r"set myset, sigma_c_MPa: acceptance must be"):
+        report.load_targets(bad)
+    bad.write_text("myset:\n  lab: {}\n")
+    with pytest.raises(ToolError, match=r"set myset lacks 'reference'"):
+        report.load_targets(bad)

@@ -5,35 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from decks import bond_all, header, hex_lattice
-
-R = 1.0e-3
-EC = 1.4e9
-
-
-def disks_between_platens(newton="on"):
-    """Three separate disks between a fixed floor and a platen that moves down."""
-    return header(newton=newton) + f"""
-region box block -0.02 0.02 -0.02 0.02 -0.5 0.5
-create_box 1 box
-create_atoms 1 single -0.005 {R} 0
-create_atoms 1 single 0.0 {R} 0
-create_atoms 1 single 0.006 {0.9 * R} 0
-set atom 3 diameter {1.8 * R}
-set atom 1*2 diameter {2 * R}
-set type 1 density/disc 2650
-pair_style rock/contact
-pair_coeff * * {EC} 2.5 0.5
-fix floor all rock/wall kn {2 * EC} ks {EC} mu 0.5 points -0.015 0 0.015 0
-fix top all rock/wall kn {2 * EC} ks {EC} mu 0.5 points 0.015 {2 * R} -0.015 {2 * R} velocity 0.003 -0.01 ramp 100
-fix nve all nve/sphere disc
-fix 2d all enforce2d
-compute fsum all reduce sum fx fy
-timestep 2e-8
-thermo_style custom step f_floor[1] f_floor[2] f_top[1] f_top[2] c_fsum[1] c_fsum[2] f_top[6] f_top[7] f_top[8] f_top[9] f_floor[9] f_top[10]
-thermo_modify format float %.15g
-thermo 100
-"""
+from rockdem_tools.decks import bond_all, header, hex_lattice
+from rockdem_tools.wall_decks import (A, EC, NXS, NYS, R, confined_dynamics, confined_specimen,
+                                      disks_between_platens)
 
 
 def test_wall_force_equals_sum_of_contact_forces(lmp):
@@ -128,53 +102,6 @@ run 8000
     assert jump < 0.01
 
 
-NXS, NYS = 10, 21
-A = 2 * R
-
-
-def confined_specimen(newton="on", sigma3=1.0e6, speed=0.03, vmax=0.5, steps=12000, extra=""):
-    """A bonded hexagonal block between two platens moving together and two side walls
-    servo-controlled on sigma3 (stress length = the current platen gap)."""
-    h = A * math.sqrt(3) / 2
-    top = (NYS - 1) * h + R
-    right = (NXS - 0.5) * A + R
-    return header(newton=newton) + f"""
-lattice hex {A} origin 0 0 0
-region box block {-4 * A} {NXS * A + 4 * A} {-4 * A} {NYS * h + 4 * A} -0.5 0.5 units box
-create_box 1 box bond/types 1 extra/bond/per/atom 8 extra/special/per/atom 8
-region rows block {-0.1 * A} {NXS * A - 0.1 * A} {-0.1 * A} {(NYS - 1) * h + 0.1 * A} INF INF units box
-create_atoms 1 region rows
-set type 1 diameter {A}
-set type 1 density/disc 2650
-pair_style rock/contact
-pair_coeff * * {EC} 2.5 0.5
-bond_style rock/pbond seed 5
-bond_coeff 1 {EC} 2.5 1.0 1e12 0 1e12 0
-""" + bond_all(0.999 * A, 1.001 * A) + confined_dynamics(sigma3, speed, vmax, extra) + f"""
-run {steps}
-"""
-
-
-def confined_dynamics(sigma3, speed, vmax, extra=""):
-    h = A * math.sqrt(3) / 2
-    top = (NYS - 1) * h + R
-    right = (NXS - 0.5) * A + R
-    return f"""
-fix bot all rock/wall kn {2 * EC} ks 0 mu 0 points {-2 * A} {-R} {right + 2 * A} {-R} velocity 0 {speed}
-fix top all rock/wall kn {2 * EC} ks 0 mu 0 points {right + 2 * A} {top} {-2 * A} {top} velocity 0 {-speed}
-variable gap equal f_top[4]-f_bot[4]
-fix left all rock/wall kn {2 * EC} ks 0 mu 0 points {-R} {top + 2 * A} {-R} {-R - 2 * A} length v_gap servo sigma {sigma3} alpha 0.5 vmax {vmax}
-fix right all rock/wall kn {2 * EC} ks 0 mu 0 points {right} {-R - 2 * A} {right} {top + 2 * A} length v_gap servo sigma {sigma3} alpha 0.5 vmax {vmax}
-fix damp all rock/damping 0.7
-fix nve all nve/sphere disc
-fix 2d all enforce2d
-fix ts all rock/timestep
-timestep 1e-7
-{extra}
-thermo_style custom step f_left[10] f_right[10] f_top[10] f_bot[10] f_left[7] f_right[7] f_left[1] f_right[1] f_top[2] f_bot[2] v_gap
-thermo_modify format float %.15g
-thermo 50
-"""
 
 
 def test_servo_holds_confining_stress(lmp):

@@ -5,6 +5,8 @@ malformed, so the command line can report it in one line.
 """
 import os
 
+import re
+
 import numpy as np
 
 from . import ToolError
@@ -74,33 +76,42 @@ def read_cracks(path):
 # ---------------------------------------------------------------------------------------
 # thermo logs
 
-def _parse_log_fallback(path):
-    """Minimal reader of one-line thermo output: list of dicts column -> list of floats."""
+def thermo_runs(lines):
+    """The one-line thermo tables in LAMMPS output lines (a log, or the screen output): list
+    (one per run) of dicts column -> list of floats. Rows of another width or with words that
+    are not numbers (warnings, messages) are skipped; a run cut short (error, kill) has no
+    "Loop time" line and keeps what it printed."""
     runs, keys, cur = [], None, None
-    with open(path, errors="replace") as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"]:
-                keys, cur = words, {k: [] for k in words}
-                continue
-            if cur is None:
-                continue
-            if line.startswith("Loop time of"):
+    for line in lines:
+        words = line.split()
+        if words[:1] == ["Step"]:
+            if cur is not None:
                 runs.append(cur)
-                keys, cur = None, None
-                continue
-            if len(words) != len(keys):
-                continue
-            try:
-                vals = [float(w) for w in words]
-            except ValueError:
-                continue
-            for k, v in zip(keys, vals):
-                cur[k].append(v)
-    # a run cut short (error, kill) has no "Loop time": keep what it printed
-    if cur is not None and cur[keys[0]]:
+            keys, cur = words, {k: [] for k in words}
+            continue
+        if cur is None:
+            continue
+        if line.startswith("Loop time"):
+            runs.append(cur)
+            keys, cur = None, None
+            continue
+        if len(words) != len(keys):
+            continue
+        try:
+            vals = [float(w) for w in words]
+        except ValueError:
+            continue
+        for k, v in zip(keys, vals):
+            cur[k].append(v)
+    if cur is not None:
         runs.append(cur)
     return runs
+
+
+def _parse_log_fallback(path):
+    """Reader of a log's one-line thermo output when lammps.formats is not importable."""
+    with open(path, errors="replace") as f:
+        return thermo_runs(f)
 
 
 def read_log(path):
@@ -317,27 +328,37 @@ def _read_series_yaml(path):
     return cols
 
 
-_RESULT_PREFIX = "RESULT "
+def result_line(line, prefixes=("RESULT",), first_word=False):
+    """The (key, value) of a `RESULT key value...` line printed by the decks (or of another
+    prefix, e.g. GENESIS), else None. The key is a word (`GENESIS note: ...` is no value); the
+    value is the rest of the line, or with first_word its first word only (the decks' remarks
+    after it, e.g. `GENESIS floaters_iteration 40 118` -> 40); a float when it reads as one."""
+    words = line.split()
+    if len(words) < 3 or words[0] not in prefixes or not re.fullmatch(r"\w+", words[1]):
+        return None
+    val = words[2] if first_word else " ".join(words[2:])
+    try:
+        return words[1], float(val)
+    except ValueError:
+        return words[1], val
+
+
+def results_of(lines, prefixes=("RESULT",), first_word=False):
+    """Every result line of LAMMPS output lines as a dict; the last value of a key wins."""
+    out = {}
+    for line in lines:
+        kv = result_line(line, prefixes, first_word)
+        if kv:
+            out[kv[0]] = kv[1]
+    return out
 
 
 def read_results(path):
     """`RESULT key value` lines printed by the lab-test decks (log or screen output) ->
     dict key -> float (or string when not a number); the last value of a key wins."""
     _require_file(path, "log file")
-    out = {}
     with open(path, errors="replace") as f:
-        for line in f:
-            if not line.startswith(_RESULT_PREFIX):
-                continue
-            words = line.split()
-            if len(words) < 3:
-                continue
-            val = " ".join(words[2:])
-            try:
-                out[words[1]] = float(val)
-            except ValueError:
-                out[words[1]] = val
-    return out
+        return results_of(f)
 
 
 def logged_value(path, name):

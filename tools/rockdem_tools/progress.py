@@ -18,6 +18,8 @@ import math
 import sys
 import time
 
+from .io import result_line
+
 
 def format_duration(seconds):
     """'42 s', '3 min 05 s', '1 h 02 min'; '?' for None/inf/nan."""
@@ -148,12 +150,9 @@ class ThermoStream:
         if s.startswith("Loop time"):
             self.header = None
             return None
-        if s.startswith("RESULT ") and len(words) >= 3:
-            v = " ".join(words[2:])
-            try:
-                self.results[words[1]] = float(v)
-            except ValueError:
-                self.results[words[1]] = v
+        kv = result_line(s)
+        if kv:
+            self.results[kv[0]] = kv[1]
             return None
         if s.startswith("ERROR"):
             self.errors.append(s)

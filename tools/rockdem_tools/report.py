@@ -28,43 +28,32 @@ from . import envelope as env
 from . import labtests as lt
 from .progress import Progress, ThermoStream, format_duration    # noqa: F401 (re-exported)
 
-# doc/parameter-sets.md (laboratory and reference-model values)
-TARGETS = {
-    "sulfaset-clumped": {
-        "lab": {"sigma_c_MPa": 11.6, "sigma_c_MPa_sd": 1.0, "sigma_t_MPa": 2.6,
-                "sigma_t_MPa_sd": 0.3, "E_GPa": 2.5, "E_GPa_sd": 0.5, "nu": 0.31,
-                "c_MPa": 2.95, "phi_deg": 35.1, "m_b": 5.07},
-        "reference": {"sigma_c_MPa": 12.27, "sigma_t_MPa": 2.24, "E_GPa": 2.51, "c_MPa": 2.9,
-                      "phi_deg": 36.1, "m_b": 5.48},
-        # acceptance: the ensemble mean against the reference model
-        "acceptance": {"sigma_c_MPa": ("rel", 0.10, "reference"),
-                       "sigma_t_MPa": ("rel", 0.15, "reference"),
-                       "E_GPa": ("rel", 0.10, "reference"),
-                       "c_MPa": ("rel", 0.15, "reference"),
-                       "phi_deg": ("abs", 3.0, "reference")},
-        "notes": "lab nu 0.31 is an estimate; lab triaxial data at sigma3 = 0, 2, 3 MPa",
-    },
-    # sulfaset-clumped recalibrated to the laboratory values (the laboratory targets)
-    "sulfaset-recal": {
-        "lab": {"sigma_c_MPa": 11.6, "sigma_c_MPa_sd": 1.0, "sigma_t_MPa": 2.6,
-                "sigma_t_MPa_sd": 0.3, "E_GPa": 2.5, "E_GPa_sd": 0.5, "nu": 0.31,
-                "c_MPa": 2.95, "phi_deg": 35.1, "m_b": 5.07},
-        "reference": {},
-        "acceptance": {"sigma_c_MPa": ("abs", 1.0, "lab"),
-                       "sigma_t_MPa": ("abs", 0.3, "lab"),
-                       "E_GPa": ("abs", 0.5, "lab")},
-        "notes": "ensemble means against the laboratory mean +- sd of doc/parameter-sets.md",
-    },
-    "ldb-clumped": {
-        "lab": {"sigma_c_MPa": 200.0, "sigma_t_MPa": 9.5, "phi_deg": 50.0,
-                "sigma_t_over_sigma_c": 0.05},
-        "reference": {},
-        "acceptance": {"sigma_t_over_sigma_c": ("max", 0.08, None),
-                       "phi_low_deg": ("min", 45.0, None)},
-        "notes": "Lac du Bonnet granite (literature): UCS about 200 MPa, Brazilian 9-10 MPa, "
-                 "friction angle above 50 deg, non-linear (Hoek-Brown) envelope",
-    },
-}
+TARGETS_FILE = Path(__file__).resolve().parents[2] / "inputs" / "targets" / "calibration.yaml"
+
+
+def load_targets(path=TARGETS_FILE):
+    """Per parameter set: lab, reference and acceptance ({quantity: [kind, tolerance,
+    against]}) from the data file (inputs/targets/calibration.yaml, values of
+    doc/parameter-sets.md)."""
+    import yaml
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as e:
+        raise ToolError(f"targets file '{path}': {e}")
+    for name, tg in (data or {}).items():
+        for key in ("lab", "reference", "acceptance", "notes"):
+            if key not in tg:
+                raise ToolError(f"targets file '{path}': set {name} lacks '{key}'")
+        for q, rule in tg["acceptance"].items():
+            if (not isinstance(rule, list) or len(rule) != 3
+                    or rule[0] not in ("rel", "abs", "max", "min")
+                    or rule[2] not in ("lab", "reference", None)):
+                raise ToolError(f"targets file '{path}': set {name}, {q}: acceptance must be "
+                                f"[rel|abs|max|min, tolerance, lab|reference|null], got {rule}")
+    return data or {}
+
+
+TARGETS = load_targets()
 
 QUANTITIES = [  # key, label, unit, format
     ("sigma_c_MPa", "UCS sigma_c", "MPa", ".2f"),

@@ -21,6 +21,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from . import ToolError
+from .io import result_line
 
 ROOT = Path(__file__).resolve().parents[2]
 INPUTS = ROOT / "inputs"
@@ -58,6 +59,51 @@ def lmp_binary():
     return lmp
 
 
+class LammpsResult:
+    """The outcome of run_lammps: exit status, screen output, its thermo tables."""
+
+    def __init__(self, proc, workdir):
+        self.returncode = proc.returncode
+        self.stdout = proc.stdout
+        self.stderr = proc.stderr
+        self.output = proc.stdout + proc.stderr
+        self.dir = Path(workdir)
+
+    def thermo(self, run_index=-1):
+        """Thermo table of one run (default the last) as a dict of numpy arrays."""
+        import numpy as np
+        from .io import thermo_runs
+        run = thermo_runs(self.stdout.splitlines())[run_index]
+        return {k: np.asarray(v, dtype=float) for k, v in run.items()}
+
+    def error_message(self):
+        m = re.search(r"ERROR(?: on proc \d+)?: (.*)", self.output)
+        return m.group(1) if m else None
+
+
+def run_lammps(deck, workdir, np_ranks=1, variables=None, timeout=600, check=True):
+    """Write `deck` (the text of an input deck) to workdir/in.deck and run it with the screen
+    output captured, no log file; returns a LammpsResult. With check, a failed run raises
+    RunError with the end of the output. For short decks (tests, benchmarks); the lab tests
+    run through run_deck."""
+    workdir = Path(workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    (workdir / "in.deck").write_text(deck)
+    cmd = [lmp_binary(), "-in", "in.deck", "-log", "none", "-echo", "screen"]
+    for k, v in (variables or {}).items():
+        cmd += ["-var", k, str(v)]
+    if np_ranks > 1:
+        cmd = ["mpirun", "-np", str(np_ranks), "--oversubscribe"] + cmd
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMP_NUM_THREADS="1")
+    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
+                          env=env)
+    res = LammpsResult(proc, workdir)
+    if check and proc.returncode != 0:
+        raise RunError(f"LAMMPS failed (rc {proc.returncode}):\n{res.output[-4000:]}")
+    return res
+
+
 def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=None,
              quiet=False, progress_every=20.0):
     """Run inputs/<deck> with -var settings; returns the dict of RESULT/GENESIS values.
@@ -89,13 +135,9 @@ def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=
     for line in proc.stdout:
         tail.append(line)
         tail = tail[-40:]
-        # a key is a word: "GENESIS note: ..." lines are not values
-        m = re.match(r"(RESULT|GENESIS) (\w+) (\S+)", line)
-        if m:
-            try:
-                results[m.group(2)] = float(m.group(3))
-            except ValueError:
-                results[m.group(2)] = m.group(3)
+        kv = result_line(line, ("RESULT", "GENESIS"), first_word=True)
+        if kv:
+            results[kv[0]] = kv[1]
         if not quiet and re.match(r"\s+\d+\s", line) and time.time() - last > progress_every:
             last = time.time()
             print(f"  [{label}] {time.time() - t0:6.0f} s  step {line.split()[0]}", flush=True)

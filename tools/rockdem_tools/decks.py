@@ -1,4 +1,4 @@
-"""Deck fragments shared by the integration tests (2D, SI units, thickness 1 m)."""
+"""Deck fragments shared by the tests and the benchmarks (2D, SI units, thickness 1 m)."""
 
 HEADER = """
 dimension 2

@@ -14,6 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .decks import header
+
 A = 0.002          # disk diameter = lattice spacing (m)
 EC = 1.4e9         # bond and contact modulus (Pa)
 KRATIO = 2.5
@@ -26,16 +28,6 @@ LY = NY * A * math.sqrt(3.0)
 COLUMNS = ["sxx", "syy", "sxy", "s1", "s3", "angle", "porosity", "coordination",
            "dvxdx", "dvxdy", "dvydx", "dvydy", "nbody"]
 
-HEADER = """
-dimension 2
-units si
-atom_style hybrid sphere bond
-boundary {boundary}
-newton {newton}
-comm_modify vel yes
-atom_modify map array
-special_bonds lj/coul 1 1 1
-"""
 
 
 def strain_rates(e1, e2, theta_deg, steps, dt=DT):
@@ -82,7 +74,7 @@ def lattice_deck(circles, e1=-2e-4, e2=-1e-4, theta=0.0, steps=2000, newton="on"
     # random displacements (seeded per atom by its coordinates: the same on any rank count)
     jig = f"displace_atoms all random {jiggle} {jiggle} 0 7411 units box\n" if jiggle else ""
     pt = "" if thickness is None else f" thickness {thickness}"
-    deck = HEADER.format(boundary="p p p", newton=newton) + f"""
+    deck = header(newton=newton, boundary="p p p") + f"""
 lattice hex {A} origin 0.25 0.25 0
 {region}
 create_box 1 box bond/types 1 extra/bond/per/atom 8 extra/special/per/atom 8
@@ -202,7 +194,7 @@ def packing_deck(kind, circles, a=A, n=40, circle_opts=""):
     1 - pi/(2 sqrt 3) = 0.0931) or 'sq' (1 - pi/4 = 0.2146), n cells a side, bonded to
     nearest neighbours; measured once (run 0) into circ.txt."""
     lat = "hex" if kind == "hex" else "sq"
-    return HEADER.format(boundary="p p p", newton="on") + f"""
+    return header(newton="on", boundary="p p p") + f"""
 lattice {lat} {a} origin 0.25 0.25 0
 region box block 0 {n} 0 {n} -0.5 0.5
 create_box 1 box bond/types 1 extra/bond/per/atom 8 extra/special/per/atom 8
