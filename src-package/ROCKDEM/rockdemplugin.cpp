@@ -14,6 +14,7 @@
 #include "fix_rock_loadratio.h"
 #include "fix_rock_norotate.h"
 #include "fix_rock_peak.h"
+#include "fix_rock_quasistatic.h"
 #include "fix_rock_rigid.h"
 #include "fix_rock_timestep.h"
 #include "fix_rock_wall.h"
@@ -81,6 +82,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &make_fix<FixRockNoRotate>, true);
   add(reg, lmp, handle, "fix", "rock/peak", "ROCKDEM peak of a sampled record",
       (void *) &make_fix<FixRockPeak>, true);
+  add(reg, lmp, handle, "fix", "rock/quasistatic",
+      "ROCKDEM quasi-static loading control on the mean force ratio",
+      (void *) &make_fix<FixRockQuasistatic>, true);
   add(reg, lmp, handle, "command", "rock/clump", "ROCKDEM clumps and clusters by stamping",
       (void *) &make_command<RockClump>, false);
   add(reg, lmp, handle, "command", "rock/floaters", "ROCKDEM floater elimination by growth",

@@ -185,7 +185,7 @@ def test_critical_timestep_of_a_rigid_clump(lmp):
 def damped_plate(split):
     """A bonded hex plate pulled apart with damping on every disk, run as one run or split
     in two runs (optionally through a restart file)."""
-    from decks import bond_all, hex_lattice
+    from rockdem_tools.decks import bond_all, hex_lattice
     a = 0.002
     lat, h = hex_lattice(a, 16, 21)
     height = 20 * h

@@ -181,6 +181,13 @@ def _nonneg_int(text):
     return v
 
 
+def _loading(args):
+    """The decks' platen control from --loading/--qs-max/--qs-ratio (None: constant speed)."""
+    if args.loading == "constant":
+        return None
+    return {"loading": "quasistatic", "qs_max": args.qs_max, "qs_ratio": args.qs_ratio}
+
+
 def _cmd_calibrate(args):
     from . import calibrate, report
     seeds = args.seeds
@@ -193,7 +200,8 @@ def _cmd_calibrate(args):
                                         clump_select=args.clump_select,
                                         stamping={"clump_order": args.clump_order,
                                                   "clump_retake": args.clump_retake == "yes",
-                                                  "clump_max": args.clump_max})
+                                                  "clump_max": args.clump_max},
+                                        loading=_loading(args))
     print(f"wrote {args.outdir}/report.md ({wall:.0f} s)")
     return 0
 
@@ -330,6 +338,13 @@ def build_parser():
                           "the same arguments (a changed --jaws reruns only the Brazilians)")
     cal.add_argument("--force", action="store_true",
                      help="replace the results of other settings in the output folder")
+    cal.add_argument("--loading", choices=["constant", "quasistatic"], default="constant",
+                     help="platen control of the compression and Brazilian decks: constant "
+                          "speed, or --speed x the factor of fix rock/quasistatic")
+    cal.add_argument("--qs-max", type=_pos_float, default=8.0,
+                     help="quasistatic: the largest speed factor (8)")
+    cal.add_argument("--qs-ratio", type=_fraction, default=1e-3,
+                     help="quasistatic: the mean force ratio held below (1e-3)")
     cal.add_argument("--jobs", type=_pos_int, default=2, help="runs side by side")
     cal.add_argument("-o", "--outdir", required=True, help="output folder")
     cal.add_argument("--json-name", default=None, help="summary name (calibration-<set>.json)")

@@ -48,7 +48,7 @@ def _guard_folder(out, settings, force):
 
 def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.025,
               braz_speed=0.05, jobs=2, json_name=None, title=None, command=None, resume=False,
-              jaws="flat", clump_select="centre", stamping=None, force=False):
+              jaws="flat", clump_select="centre", stamping=None, force=False, loading=None):
     """Run the ensemble and write <out>/report.md and the summary JSON; returns the summary.
     resume=True keeps what a killed call with the same arguments had finished and resumes its
     tests from their checkpoints (runner.run_specimen_tests); False starts afresh. A folder
@@ -60,7 +60,7 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
         "set": pset, "seeds": list(seeds), "width_m": width, "height_m": height,
         "sigma3_Pa": list(sigma3s), "speed_m_s": speed, "braz_speed_m_s": braz_speed,
         "jaws": jaws, "stamping": runner.stamping_vars(clump_select, **(stamping or {})),
-        "json_name": json_name}))
+        "json_name": json_name, **({"loading": loading} if loading else {})}))
     _guard_folder(out, settings, force)
     t0 = time.time()
     seeds = list(seeds)
@@ -73,7 +73,8 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
         return runner.run_specimen_tests(pset, seed, width, height, out / f"seed{seed}",
                                          sigma3s=sigma3s, speed=speed, braz_speed=braz_speed,
                                          jobs=inner, resume=resume, jaws=jaws,
-                                         clump_select=clump_select, stamping=stamping)
+                                         clump_select=clump_select, stamping=stamping,
+                                         loading=loading)
 
     with ThreadPoolExecutor(max_workers=max(1, outer)) as ex:
         runs = list(ex.map(one, seeds))
@@ -95,7 +96,10 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
             "brazilian_speed_m_s": braz_speed, "brazilian_jaws": jaws, "clump_select": clump_select,
             "stamping": runner.stamping_vars(clump_select, **(stamping or {})),
             "sigma3_MPa": [s * 1e-6 for s in sigma3s],
-            "genesis": [r["genesis"] for r in runs]}
+            "genesis": [r["genesis"] for r in runs],
+            "loading": loading or {"loading": "constant"},
+            "cpu_s": sum(r["genesis"].get("cpu_seconds", 0.0) for r in runs)
+            + sum(t["results"].get("cpu_seconds", 0.0) for r in runs for t in r["tests"])}
     wall = time.time() - t0
     summary = report.write_report(out, tests, meta=meta, set_name=pset,
                                   json_name=json_name or f"calibration-{pset}.json",

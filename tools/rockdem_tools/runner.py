@@ -189,7 +189,10 @@ def deck_files(deck):
             continue
         seen.add(name)
         text = (INPUTS / name).read_text()
-        todo += [m for m in re.findall(r"inputs/([A-Za-z0-9_]+\.lmp)", text) if m not in seen]
+        for m in re.findall(r"inputs/([A-Za-z0-9_${}]+\.lmp)", text):
+            # a name chosen by a variable (platens_${loading}.lmp): every file it can be
+            todo += [p.name for p in sorted(INPUTS.glob(re.sub(r"\$\{\w+\}", "*", m)))
+                     if p.name not in seen]
     return sorted(seen)
 
 
@@ -241,10 +244,11 @@ def compression(pset, spec, sigma3, speed, out, checkpoint=None, deck_vars=None,
                     **kw)
 
 
-def brazilian(pset, spec, speed, out, checkpoint=None, jaws="flat", **kw):
+def brazilian(pset, spec, speed, out, checkpoint=None, jaws="flat", deck_vars=None, **kw):
     v = _checkpoint_vars({"set": pset, "spec": spec, "speed": speed, "out": out}, checkpoint)
     if jaws != "flat":
         v["jaws"] = jaws
+    v.update(deck_vars or {})
     return run_deck("brazilian.lmp", v, out, label=f"Brazilian {Path(out).name}", **kw)
 
 
@@ -265,13 +269,14 @@ def _store(path, key, results):
 
 def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.025,
                        braz_speed=0.05, jobs=1, quiet=False, resume=True, checkpoint=None,
-                       jaws="flat", clump_select="centre", stamping=None):
+                       jaws="flat", clump_select="centre", stamping=None, loading=None):
     """Genesis, then every compression test and the Brazilian on that specimen.
     Returns {'genesis': {...}, 'tests': [{'kind', 'sigma3', 'dir', 'results'}...]}.
     resume: a call killed part way and made again with the same arguments keeps the specimen
     and the finished tests and resumes genesis and the others from their checkpoints
     (resume=False starts every step afresh). jaws: the Brazilian's platens, flat or curved (ISRM jaws,
-    run in brazilian-curved/)."""
+    run in brazilian-curved/). loading: the decks' platen control as -var settings, e.g.
+    {"loading": "quasistatic", "qs_max": 8} (None: their constant-speed default)."""
     if jaws not in ("flat", "curved"):
         raise RunError(f"jaws = {jaws!r} must be 'flat' or 'curved'")
     out = Path(out)
@@ -299,6 +304,8 @@ def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), 
                "decks": deck_hash(f"{kind}.lmp")}
         if kind == "brazilian" and jaws != "flat":
             key["jaws"] = jaws    # flat keeps the key of the runs made before jaws existed
+        if loading:
+            key["loading"] = loading    # the default keeps the key of the runs made before it
         r = _reuse(d / "result.json", key) if resume else None
         if r is None:
             # each test reads the specimen's clumps from its own folder
@@ -310,10 +317,11 @@ def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), 
             if rigid.exists() and not (d / "checkpoint.vars").exists():
                 (d / "clumps.rigid").write_bytes(rigid.read_bytes())
             if kind == "compression":
-                r = compression(pset, spec, s3, speed, d, quiet=quiet, checkpoint=checkpoint)
+                r = compression(pset, spec, s3, speed, d, quiet=quiet, checkpoint=checkpoint,
+                                deck_vars=loading)
             else:
                 r = brazilian(pset, spec, braz_speed, d, quiet=quiet, checkpoint=checkpoint,
-                              jaws=jaws)
+                              jaws=jaws, deck_vars=loading)
             _store(d / "result.json", key, r)
         return {"kind": kind, "sigma3": s3, "dir": str(d), "results": r}
 

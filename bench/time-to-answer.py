@@ -1,0 +1,179 @@
+#!/usr/bin/env python3
+"""bench time-to-answer: CPU-seconds against the error they cost, per lever, for the lab-test
+answers sigma_c, E (UCS) and sigma_t (Brazilian) of parameter-set ensembles. Writes
+bench/results/time-to-answer.json and time-to-answer.png (a Pareto plot).
+
+For each set and seed one specimen (genesis, shared by every lever: its CPU is counted once,
+apart), then the UCS and the Brazilian under each lever:
+  reference  constant speed, --slow x slower than the decks' default (the slow reference)
+  default    the decks' constant default speeds
+  quasistatic-N  the slow speed as the base, up to N x it while fix rock/quasistatic finds
+             the specimen in equilibrium (-var loading quasistatic -var qs_max N)
+Each lever's error: the largest relative shift of the ensemble means of sigma_c, E and
+sigma_t from the reference's. Resumable: a finished run is kept (runner's result.json).
+
+Run with `tools/rockdem bench time-to-answer [--sets ...] [--seeds N] [--width W --height H]`."""
+import argparse
+import json
+import math
+import shutil
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+from rockdem_tools import report, runner
+
+ROOT = Path(__file__).resolve().parents[1]
+QUANTITIES = ("sigma_c_MPa", "E_GPa", "sigma_t_MPa")
+
+
+def levers(default_speed, braz_speed, slow, qs_maxes, qs_ratio):
+    out = [("reference", default_speed / slow, braz_speed / slow, None),
+           ("default", default_speed, braz_speed, None)]
+    for m in qs_maxes:
+        out.append((f"quasistatic-{m:g}", default_speed / slow, braz_speed / slow,
+                    {"loading": "quasistatic", "qs_max": m, "qs_ratio": qs_ratio}))
+    return out
+
+
+def one_seed(pset, seed, width, height, root, lever_list):
+    """Genesis once (in the first lever's folder; the others get a copy of the specimen), then
+    the UCS and the Brazilian of every lever on that specimen."""
+    base = root / pset / f"seed{seed}"
+    out = {"genesis_cpu_s": 0.0, "levers": {}}
+    for k, (name, speed, bspeed, loading) in enumerate(lever_list):
+        d = base / name
+        if k > 0 and not (d / "specimen").exists():
+            shutil.copytree(base / lever_list[0][0] / "specimen", d / "specimen")
+        run = runner.run_specimen_tests(pset, seed, width, height, d, sigma3s=(0.0,),
+                                        speed=speed, braz_speed=bspeed, quiet=True, jobs=1,
+                                        loading=loading)
+        if k == 0:
+            out["genesis_cpu_s"] = run["genesis"].get("cpu_seconds", 0.0)
+        vals, cpu = {}, 0.0
+        for t in run["tests"]:
+            td = Path(t["dir"])
+            cpu += t["results"].get("cpu_seconds", 0.0)
+            dv = report.load_test(t["kind"], td / "timeseries.txt", seed=seed,
+                                  log=td / "log.lammps")["derived"]
+            if t["kind"] == "compression":
+                vals["sigma_c_MPa"] = dv.get("peak_MPa")
+                vals["E_GPa"] = dv.get("E_GPa")
+            else:
+                vals["sigma_t_MPa"] = dv.get("sigma_t_MPa")
+        out["levers"][name] = {"cpu_s": cpu, **vals}
+    return out
+
+
+def mean_se(v):
+    v = np.array([x for x in v if x is not None and math.isfinite(x)], dtype=float)
+    if len(v) == 0:
+        return None, None
+    return float(v.mean()), float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else 0.0
+
+
+def summarise(pset, seeds, per_seed, lever_list):
+    out = {"set": pset, "seeds": seeds, "levers": {}}
+    for name, speed, bspeed, loading in lever_list:
+        rows = [s["levers"][name] for s in per_seed]
+        L = {"cpu_s": float(sum(r["cpu_s"] for r in rows)), "speed_m_s": speed,
+             "braz_speed_m_s": bspeed, "loading": loading or {"loading": "constant"}}
+        for q in QUANTITIES:
+            L[q] = dict(zip(("mean", "se"), mean_se([r.get(q) for r in rows])))
+        out["levers"][name] = L
+    ref = out["levers"]["reference"]
+    for name, L in out["levers"].items():
+        errs = {}
+        for q in QUANTITIES:
+            m, r0 = L[q]["mean"], ref[q]["mean"]
+            errs[q] = None if m is None or not r0 else (m - r0) / abs(r0)
+        L["rel_err"] = errs
+        L["max_rel_err"] = max((abs(e) for e in errs.values() if e is not None), default=None)
+    out["genesis_cpu_s"] = float(sum(s["genesis_cpu_s"] for s in per_seed))
+    return out
+
+
+def pareto_png(sets, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for s, marker in zip(sets, "os^D"):
+        for name, L in s["levers"].items():
+            if L["max_rel_err"] is None:
+                continue
+            ax.plot(L["cpu_s"], 100 * L["max_rel_err"], marker, label=f"{s['set']}: {name}")
+    ax.axhline(1.0, color="grey", lw=0.8, ls="--", label="1 % of the slow reference")
+    ax.set_xlabel("CPU time of the ensemble's tests (s)")
+    ax.set_ylabel("largest shift of sigma_c, E, sigma_t means (%)")
+    ax.set_title("time to answer: CPU against error, per lever")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sets", default="sulfaset-clumped,ldb-clumped")
+    ap.add_argument("--seeds", type=int, default=5)
+    ap.add_argument("--width", type=float, default=0.03)
+    ap.add_argument("--height", type=float, default=0.06)
+    ap.add_argument("--speed", type=float, default=0.025, help="the decks' default UCS speed")
+    ap.add_argument("--braz-speed", type=float, default=0.05,
+                    help="the decks' default Brazilian speed")
+    ap.add_argument("--slow", type=float, default=4.0, help="the reference: this x slower")
+    ap.add_argument("--qs-max", default="8", help="comma-separated largest factors to try")
+    ap.add_argument("--qs-ratio", type=float, default=1e-3)
+    ap.add_argument("--jobs", type=int, default=2, help="seeds side by side")
+    ap.add_argument("--workdir", default="results/time-to-answer")
+    ap.add_argument("--json", default=str(ROOT / "bench" / "results" / "time-to-answer.json"))
+    a = ap.parse_args()
+    if a.seeds < 2 or a.slow < 4 or a.width <= 0 or a.height <= 0:
+        ap.error("need --seeds >= 2, --slow >= 4 (the reference is at least 4 x slower), "
+                 "a positive --width and --height")
+    lever_list = levers(a.speed, a.braz_speed, a.slow,
+                        [float(x) for x in a.qs_max.split(",")], a.qs_ratio)
+    root = Path(a.workdir)
+    t0 = time.time()
+    sets = []
+    for pset in a.sets.split(","):
+        runner.read_parameters(pset)
+        with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as ex:
+            per_seed = list(ex.map(lambda s: one_seed(pset, s, a.width, a.height, root,
+                                                      lever_list), range(1, a.seeds + 1)))
+        sets.append(summarise(pset, a.seeds, per_seed, lever_list))
+    rec = {"benchmark": "time-to-answer", "width_m": a.width, "height_m": a.height,
+           "seeds": a.seeds, "slow_factor": a.slow, "wall_s": time.time() - t0, "sets": [],
+           "levers": [], "by_set": sets,
+           "note": "CPU of the UCS and Brazilian tests; genesis, shared by the levers, apart"}
+    for s in sets:
+        ref, dflt = s["levers"]["reference"], s["levers"]["default"]
+        best = min((L for n, L in s["levers"].items() if n.startswith("quasistatic")),
+                   key=lambda L: L["cpu_s"], default=None)
+        rec["sets"].append({
+            "set": s["set"], "seeds": s["seeds"], "reference_cpu_s": ref["cpu_s"],
+            "default_before_cpu_s": dflt["cpu_s"], "new_cpu_s": best["cpu_s"] if best else None,
+            "speedup": dflt["cpu_s"] / best["cpu_s"] if best else None,
+            "sigma_c_rel_err": best["rel_err"]["sigma_c_MPa"] if best else None,
+            "E_rel_err": best["rel_err"]["E_GPa"] if best else None,
+            "sigma_t_rel_err": best["rel_err"]["sigma_t_MPa"] if best else None})
+        for n, L in s["levers"].items():
+            rec["levers"].append({"name": f"{s['set']}: {n}", "cpu_s": L["cpu_s"],
+                                  "max_rel_err": L["max_rel_err"]})
+    out = Path(a.json)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(rec, indent=2) + "\n")
+    pareto_png(sets, out.with_suffix(".png"))
+    for s in sets:
+        for n, L in s["levers"].items():
+            e = L["max_rel_err"]
+            print(f"{s['set']:18s} {n:16s} cpu {L['cpu_s']:8.0f} s  max shift "
+                  f"{'n/a' if e is None else f'{100 * e:+.2f} %'}")
+    print(f"wrote {out} and {out.with_suffix('.png')}")
+
+
+if __name__ == "__main__":
+    main()
