@@ -28,10 +28,10 @@ import math
 import os
 import platform
 import re
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
+
+from rockdem_tools import runner
 
 ROOT = Path(__file__).resolve().parents[1]
 DECKS = ROOT / "bench" / "decks"
@@ -74,39 +74,33 @@ def temperature():
     return mass * V_RMS ** 2 / KB_SI
 
 
-def lmp_cmd(ranks):
-    lmp = os.environ.get("ROCKDEM_LMP")
-    if not lmp or not os.path.exists(lmp):
-        sys.exit("bench bond: ROCKDEM_LMP is not set; run it as `tools/rockdem bench bond`")
-    cmd = [lmp]
-    if ranks > 1:
-        # no binding: the machine's cores are shared with other work
-        cmd = ["mpirun", "-np", str(ranks), "--oversubscribe", "--bind-to", "none"] + cmd
-    return cmd
+def deck_vars(size, steps, dt):
+    """The -var settings every bench deck of the bonded block takes."""
+    return {"deckdir": str(DECKS), "n": size, "d": D, "rho": RHO, "T": temperature(),
+            "vseed": VSEED, "dt": dt, "steps": steps, "mu": MU, "strength": STRENGTH}
+
+
+def launch_deck(deck, variables, ranks, log, what):
+    """Run a bench deck; a failure stops the benchmark `what` with LAMMPS's error line."""
+    try:
+        r = runner.launch(["-in", str(deck), "-screen", "none", "-nocite"], variables,
+                          log=log, np_ranks=ranks)
+    except runner.RunError as e:
+        sys.exit(f"bench {what}: {e}")
+    if r.returncode != 0:
+        sys.exit(f"bench {what}: LAMMPS failed for {Path(deck).name} on {ranks} rank(s) "
+                 f"(rc {r.returncode}): {r.error_line()}\nlog: {log}")
+    return r
 
 
 def run_deck(case, size, steps, dt, ranks, log):
-    deck = DECKS / f"in.bond.{case}"
-    variables = {"deckdir": str(DECKS), "n": size, "d": D, "rho": RHO, "T": temperature(),
-                 "vseed": VSEED, "dt": dt, "steps": steps, "mu": MU, "strength": STRENGTH}
+    variables = deck_vars(size, steps, dt)
     if case == "ours":
         variables.update(ec=EC, kratio=KRATIO)
     else:
         variables.update(matched_stiffness())
-    cmd = lmp_cmd(ranks) + ["-in", str(deck), "-log", str(log), "-screen", "none",
-                            "-nocite"]
-    for k, v in variables.items():
-        cmd += ["-var", k, repr(v) if isinstance(v, float) else str(v)]
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
-               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    with tempfile.TemporaryDirectory(prefix="rockdem-bench-") as work:
-        proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True, env=env)
-    text = Path(log).read_text() if Path(log).exists() else ""
-    if proc.returncode != 0:
-        err = re.findall(r"ERROR.*", text + proc.stdout + proc.stderr)
-        sys.exit(f"bench bond: LAMMPS failed for {case} on {ranks} rank(s) (rc {proc.returncode}):"
-                 f" {err[:1] or (proc.stdout + proc.stderr)[-2000:]}\nlog: {log}")
-    return parse_log(text, case, ranks, log)
+    r = launch_deck(DECKS / f"in.bond.{case}", variables, ranks, log, "bond")
+    return parse_log(r.log_text, case, ranks, log)
 
 
 def parse_log(text, case, ranks, log):

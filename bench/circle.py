@@ -26,8 +26,6 @@ import datetime
 import json
 import math
 import os
-import re
-import subprocess
 import sys
 import tempfile
 import time
@@ -37,6 +35,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 from rockdem_tools import circle_decks as cd  # noqa: E402
+from rockdem_tools import runner  # noqa: E402
 
 RESULTS = ROOT / "bench" / "results"
 COL = {name: k for k, name in enumerate(cd.COLUMNS)}
@@ -50,19 +49,14 @@ INTERIOR = [0, 1, 2]
 def lmp(deck, workdir, ranks=1):
     workdir.mkdir(parents=True, exist_ok=True)
     (workdir / "in.deck").write_text(deck)
-    exe = os.environ.get("ROCKDEM_LMP")
-    if not exe:
-        sys.exit("ROCKDEM_LMP is not set: run with `tools/rockdem bench circle`")
-    cmd = [exe, "-in", "in.deck", "-log", "log.lammps", "-screen", "none"]
-    if ranks > 1:
-        cmd = ["mpirun", "-np", str(ranks), "--oversubscribe", "--bind-to", "none"] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMP_NUM_THREADS="1")
-    p = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env)
-    log = (workdir / "log.lammps").read_text() if (workdir / "log.lammps").exists() else ""
-    if p.returncode != 0:
-        sys.exit(f"LAMMPS failed in {workdir}:\n{(log + p.stdout + p.stderr)[-3000:]}")
-    return log
+    try:
+        r = runner.launch(["-in", "in.deck", "-screen", "none"], log=workdir / "log.lammps",
+                          np_ranks=ranks, cwd=workdir)
+    except runner.RunError as e:
+        sys.exit(f"bench circle: {e}")
+    if r.returncode != 0:
+        sys.exit(f"LAMMPS failed in {workdir}:\n{(r.log_text + r.output)[-3000:]}")
+    return r.log_text
 
 
 def rel_err(row, ref):

@@ -44,7 +44,7 @@ def main():
            "genesis_seconds": tg, "runs": runs,
            "note": "wall times on the shared 2-core machine; other jobs may have run alongside"}
     (ROOT / "bench" / "results" / "directshear.json").write_text(json.dumps(out, indent=2))
-    print(f"wrote bench/results/directshear.json")
+    print("wrote bench/results/directshear.json")
 
 
 if __name__ == "__main__":

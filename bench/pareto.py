@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-from rockdem_tools import io, runner   # noqa: E402
+from rockdem_tools import io, plots, runner   # noqa: E402
 
 RESULTS = ROOT / "bench" / "results"
 SET = "sulfaset-clumped"
@@ -48,29 +48,6 @@ def ucs(spec_dir, out, speed, **extra):
     first = io.read_series(out / "timeseries.txt")["step"][0]    # the specimen's last step
     return {"sigma_c_MPa": r["peak_stress_MPa"], "steps": int(r["steps"] - first),
             "wall_s": time.time() - t0, "cpu_s": r.get("cpu_seconds")}
-
-
-def plot(res, path, xlabel="wall time (s)"):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(5.5, 4))
-    ax.plot(res["wall_s"], res["error"], "o-", color="C0")
-    for v, w, e in zip(res["values"], res["wall_s"], res["error"]):
-        ax.annotate(f"{v:g}", (w, e), textcoords="offset points", xytext=(4, 4), fontsize=8)
-    if res["default"] in res["values"]:
-        k = res["values"].index(res["default"])
-        ax.plot([res["wall_s"][k]], [res["error"][k]], "s", ms=11, mfc="none", color="C3",
-                label=f"default {res['parameter']} = {res['default']:g}")
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(res["error_definition_short"])
-    ax.set_yscale("symlog", linthresh=1e-4)
-    ax.set_title(f"run time against error: {res['parameter']}")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
 
 
 def sweep_dt(spec_dir, tmp, speed):
@@ -183,48 +160,6 @@ def sweep_resolution(tmp, sizes=RES_SIZES_MM, seeds=RES_SEEDS, jobs=2):
             "strain_rate_per_s": REF_UCS_SPEED / (2 * REF_W_MM * 1e-3)}
 
 
-def plot_resolution(res, path):
-    """Three panels against the disks (log): sigma_c and sigma_t mean +- sd over the seeds, and
-    the CPU seconds of one test; the decks' default size marked."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    rows = res["sizes"]
-    n = [r["disks"] for r in rows]
-    fig, axs = plt.subplots(1, 3, figsize=(13, 4))
-    for ax, key, label in ((axs[0], "sigma_c", "UCS sigma_c (MPa)"),
-                           (axs[1], "sigma_t", "Brazilian sigma_t (MPa)")):
-        xs = [x for x, r in zip(n, rows) if r[key + "_mean"] is not None]
-        m = [r[key + "_mean"] for r in rows if r[key + "_mean"] is not None]
-        sd = [r[key + "_sd"] or 0.0 for r in rows if r[key + "_mean"] is not None]
-        ax.errorbar(xs, m, yerr=sd, fmt="o-", capsize=4)
-        for x, r in zip(n, rows):
-            if r[key + "_mean"] is not None:
-                ax.annotate(f"{r['seeds']} seed{'s' if r['seeds'] > 1 else ''}",
-                            (x, r[key + "_mean"]), textcoords="offset points", xytext=(5, 5),
-                            fontsize=7)
-        ax.set_ylabel(label)
-    cpu = [r["ucs_cpu_s"] for r in rows]
-    axs[2].plot(n, cpu, "o-", label="UCS")
-    axs[2].plot(n, [r["genesis_cpu_s"] for r in rows], "s--", label="genesis")
-    bz = [(x, r["braz_cpu_s"]) for x, r in zip(n, rows) if r["braz_cpu_s"]]
-    axs[2].plot([b[0] for b in bz], [b[1] for b in bz], "^:", label="Brazilian")
-    axs[2].set_yscale("log")
-    axs[2].set_ylabel("CPU seconds (1 rank)")
-    axs[2].legend()
-    for ax in axs:
-        ax.set_xscale("log")
-        ax.set_xlabel("disks")
-        ax.grid(alpha=0.3)
-        if res["default"]:
-            ax.axvline(res["default"], color="C3", lw=0.8, ls="--")
-    fig.suptitle(f"resolution: {res.get('set', SET)} specimens W x 2W, same strain rate "
-                 f"(dashed: the decks' default size)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
 def brazilian(spec_dir, out, speed):
     out.mkdir(parents=True, exist_ok=True)
     rigid = spec_dir / "clumps.rigid"
@@ -257,8 +192,8 @@ def main():
                                    seeds={w: RES_SEEDS.get(w, 1) for w in sizes})
             res.update({"set": SET, "seconds": time.time() - t0})
             (RESULTS / "pareto-resolution.json").write_text(json.dumps(res, indent=2) + "\n")
-            plot(res, RESULTS / "pareto-resolution.png", xlabel="CPU seconds of one UCS")
-            plot_resolution(res, RESULTS / "pareto-resolution-sizes.png")
+            plots.plot_bench_pareto(res, RESULTS / "pareto-resolution.png", xlabel="CPU seconds of one UCS")
+            plots.plot_bench_resolution(res, RESULTS / "pareto-resolution-sizes.png", SET)
             print("resolution", json.dumps({k: res[k] for k in ("values", "error", "wall_s")}),
                   flush=True)
         return
@@ -274,7 +209,7 @@ def main():
             res.update({"set": SET, "disks": int(g["disks"]), "seed": a.seed,
                         "specimen_m": [a.width, a.height], "seconds": time.time() - t0})
             (RESULTS / f"pareto-{name}.json").write_text(json.dumps(res, indent=2) + "\n")
-            plot(res, RESULTS / f"pareto-{name}.png")
+            plots.plot_bench_pareto(res, RESULTS / f"pareto-{name}.png")
             print(name, json.dumps({k: res[k] for k in ("values", "error", "wall_s", "steps")}),
                   flush=True)
 

@@ -131,26 +131,8 @@ def pareto(q, default, res, tag=""):
         out["brazilian"] = {"values": q["brazilian_speeds_m_s"], "wall_s": q["brazilian_seconds"],
                             "error": [abs(s / st0 - 1) for s in q["sigma_t_MPa"]]}
     (res / f"pareto-platen_speed{tag}.json").write_text(json.dumps(out, indent=2) + "\n")
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    ax.loglog(out["wall_s"], [max(e, 1e-4) for e in err], "o-", label="UCS: sigma_c, E")
-    for v, w, e in zip(out["values"], out["wall_s"], err):
-        ax.annotate(f"{v:g}", (w, max(e, 1e-4)), textcoords="offset points", xytext=(4, 4), fontsize=8)
-        if abs(v - default) < 1e-12:
-            ax.plot([w], [max(e, 1e-4)], "r*", ms=14, label=f"deck default {default:g} m/s")
-    if "brazilian" in out:
-        b = out["brazilian"]
-        ax.loglog(b["wall_s"], [max(e, 1e-4) for e in b["error"]], "s--", label="Brazilian: sigma_t")
-    ax.axhline(0.01, color="gray", lw=0.8, ls=":")
-    ax.set_xlabel("wall time of one test (s, this machine)")
-    ax.set_ylabel("relative error vs slowest run")
-    ax.set_title(f"platen speed (m/s): {q['set']} {q['width_mm']:g} x {q['height_mm']:g} mm")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(res / f"pareto-platen_speed{tag}.png", dpi=110)
-    plt.close(fig)
+    from rockdem_tools.plots import plot_bench_platen_speed
+    plot_bench_platen_speed(out, err, default, q, res / f"pareto-platen_speed{tag}.png")
 
 
 if __name__ == "__main__":

@@ -14,7 +14,6 @@ tests/integration/test_bad_inputs.py runs the same cases. Run with
 `tools/rockdem bench robustness [--kills N]`."""
 import argparse
 import json
-import math
 import os
 import random
 import re

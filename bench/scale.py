@@ -18,11 +18,7 @@ Run it with `tools/rockdem bench scale [--size N] [--steps N] [--small N]`."""
 import argparse
 import datetime
 import json
-import os
 import re
-import subprocess
-import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -35,32 +31,14 @@ RESULTS = ROOT / "bench" / "results"
 def run(size, steps, dt, ranks, log, deck="in.bond.ours", **extra):
     """One run of a bench deck (in.bond.ours: intact); returns bond.parse_log's dict plus the
     peak RSS (bytes) and the LAMMPS memory estimate (bytes per rank, max)."""
-    deck = B.DECKS / deck
-    variables = {"deckdir": str(B.DECKS), "n": size, "d": B.D, "rho": B.RHO, "T": B.temperature(),
-                 "vseed": B.VSEED, "dt": dt, "steps": steps, "mu": B.MU, "strength": B.STRENGTH,
-                 "ec": B.EC, "kratio": B.KRATIO}
+    variables = dict(B.deck_vars(size, steps, dt), ec=B.EC, kratio=B.KRATIO)
     variables.update(extra)
-    cmd = B.lmp_cmd(ranks) + ["-in", str(deck), "-log", str(log), "-screen", "none", "-nocite"]
-    for k, v in variables.items():
-        cmd += ["-var", k, repr(v) if isinstance(v, float) else str(v)]
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
-               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    t0 = time.time()
-    with tempfile.TemporaryDirectory(prefix="rockdem-scale-") as work:
-        proc = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL,
-                                stderr=subprocess.PIPE, env=env)
-        _, status, usage = os.wait4(proc.pid, 0)
-        proc.returncode = os.waitstatus_to_exitcode(status)
-        err = proc.stderr.read().decode(errors="replace")
-    text = Path(log).read_text() if Path(log).exists() else ""
-    if proc.returncode != 0:
-        sys.exit(f"bench scale: LAMMPS failed on {ranks} rank(s) at size {size} "
-                 f"(rc {proc.returncode}): {re.findall(r'ERROR.*', text + err)[:1] or err[-2000:]}")
-    r = B.parse_log(text, "ours", ranks, log)
-    r["wall_s"] = time.time() - t0
-    r["max_rss_bytes"] = usage.ru_maxrss * 1024    # Linux: kilobytes
+    run = B.launch_deck(B.DECKS / deck, variables, ranks, log, f"scale (size {size})")
+    r = B.parse_log(run.log_text, "ours", ranks, log)
+    r["wall_s"] = run.wall_s
+    r["max_rss_bytes"] = run.max_rss_bytes
     m = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| \S+ \| (\S+) Mbytes",
-                   text)
+                   run.log_text)
     r["lammps_mem_bytes_per_rank"] = float(m[-1]) * 1024 * 1024 if m else None
     return r
 

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from rockdem_tools import report, runner
+from rockdem_tools import plots, report, runner
 
 ROOT = Path(__file__).resolve().parents[1]
 QUANTITIES = ("sigma_c_MPa", "E_GPa", "sigma_t_MPa")
@@ -95,26 +95,6 @@ def summarise(pset, seeds, per_seed, lever_list):
     return out
 
 
-def pareto_png(sets, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    for s, marker in zip(sets, "os^D"):
-        for name, L in s["levers"].items():
-            if L["max_rel_err"] is None:
-                continue
-            ax.plot(L["cpu_s"], 100 * L["max_rel_err"], marker, label=f"{s['set']}: {name}")
-    ax.axhline(1.0, color="grey", lw=0.8, ls="--", label="1 % of the slow reference")
-    ax.set_xlabel("CPU time of the ensemble's tests (s)")
-    ax.set_ylabel("largest shift of sigma_c, E, sigma_t means (%)")
-    ax.set_title("time to answer: CPU against error, per lever")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sets", default="sulfaset-clumped,ldb-clumped")
@@ -166,7 +146,7 @@ def main():
     out = Path(a.json)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(rec, indent=2) + "\n")
-    pareto_png(sets, out.with_suffix(".png"))
+    plots.plot_bench_time_to_answer(sets, out.with_suffix(".png"))
     for s in sets:
         for n, L in s["levers"].items():
             e = L["max_rel_err"]

@@ -2,7 +2,6 @@
 built geometry, a small beam run to its stop rule on 1 and 2 ranks with every output, the load
 ratio held within 2 % of R until failure, bad input, and the analysis of rockdem_tools.beam."""
 import json
-import math
 
 import numpy as np
 import pytest

@@ -3,7 +3,6 @@ the Python package, every benchmark), and each of them, given an argument it doe
 stops with a one-line error and a non-zero exit status, never a traceback."""
 import re
 import subprocess
-from pathlib import Path
 
 import pytest
 

@@ -5,8 +5,6 @@ here, so a new example is run before it is published."""
 import os
 import re
 import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 

@@ -2,7 +2,6 @@
 kinetic, bond and contact elastic) below 1e-4 over 1e5 steps at 0.5 x the critical time step."""
 import math
 
-import numpy as np
 import pytest
 
 from rockdem_tools.decks import bond_all, header

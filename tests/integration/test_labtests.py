@@ -3,7 +3,6 @@
 its installation targets; bad input stops with a clear message."""
 import math
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest

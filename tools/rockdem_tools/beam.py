@@ -4,7 +4,6 @@ inputs/beam.lmp (its folder: beam.txt, cracks.txt, dump.particles, geometry.txt,
 Everything is compression positive, deflections positive downward (mm), stresses in MPa.
 """
 import json
-import math
 import os
 
 import numpy as np
@@ -208,120 +207,6 @@ def analyse(folder, set_name=None, R=None, log=None):
     return out, (ser, cr, geo, res)
 
 
-def _plots(folder, figdir, summary, data, envelope=None):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from . import plots
-    ser, cr, geo, res = data
-    os.makedirs(figdir, exist_ok=True)
-    kp = peak_index(ser)
-    figs = {}
-    R = summary["ratio_target"]
-    st = ser["step"]
-
-    fig, ax = plt.subplots(figsize=(7, 4), dpi=120)
-    ax.plot(st, ser["force_ratio"], lw=0.8, label="measured  $\\sigma_{xx} h t / F_v$")
-    ax.axhspan(0.98 * R, 1.02 * R, color="g", alpha=0.15, label="R $\\pm$ 2 %")
-    w = summary["load_ratio_window"]
-    ax.axvline(w["from_step"], color="k", ls=":", lw=0.8)
-    ax.axvline(w["to_step"], color="r", ls="--", lw=0.8, label="peak")
-    ax.set_ylim(0.8 * R, 1.2 * R)
-    ax.set_xlabel("step")
-    ax.set_ylabel("force ratio")
-    ax.legend(fontsize=8)
-    ax.set_title(f"force ratio: mean {w['mean']:.4f}, max |dev| {100 * w['max_rel_dev']:.2f} %"
-                 " (loading window)")
-    fig.tight_layout()
-    figs["force_ratio"] = os.path.join(figdir, "force_ratio.png")
-    fig.savefig(figs["force_ratio"])
-    plt.close(fig)
-
-    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
-    ax.plot(ser["defl_top_mm"], ser["notch_stress_MPa"], label="top gauge")
-    ax.plot(ser["defl_bot_mm"], ser["notch_stress_MPa"], label="bottom gauge")
-    ax.plot(ser["defl_top_mm"][kp], ser["notch_stress_MPa"][kp], "r*", ms=10, label="peak")
-    ax.set_xlabel("deflection at mid-span (mm, downward positive)")
-    ax.set_ylabel("notch stress $P/A + M y / I$ (MPa)")
-    ax.legend()
-    fig.tight_layout()
-    figs["notch_stress_deflection"] = os.path.join(figdir, "notch_stress_deflection.png")
-    fig.savefig(figs["notch_stress_deflection"])
-    plt.close(fig)
-
-    fig, axs = plt.subplots(1, 2, figsize=(12, 4.5), dpi=120)
-    sn, dl = ser["notch_stress_MPa"][:kp + 1], 1e3 * ser["dilation_mm"][:kp + 1]
-    on = summary["dilation_onset_MPa"]
-    fitd = summary["dilation_onset_fit"]
-    for ax, zoom in zip(axs, (False, True)):
-        ax.plot(sn, dl, lw=0.8, label="to peak")
-        if "slope_mm_per_MPa" in fitd and zoom:
-            sel = (sn >= ONSET_FIT[0] * sn[-1]) & (sn <= ONSET_FIT[1] * sn[-1])
-            a, b = np.polyfit(sn[sel], dl[sel], 1)
-            ax.plot(sn, a * sn + b, "k:", lw=0.8, label="linear fit 10-40 % of peak")
-            keep = sn <= (on if on is not None else sn[-1])
-            lo, hi = float(np.min(dl[keep])), float(np.max(dl[keep]))
-            pad = 0.5 * (hi - lo) + 1e-3
-            ax.set_ylim(lo - pad, hi + pad)
-        if on is not None:
-            ax.axvline(on, color="r", ls="--", label=f"onset {on:.2f} MPa")
-        ax.set_xlabel("notch stress (MPa)")
-        ax.set_ylabel("dilation: top - bottom deflection ($\\mu$m)")
-        ax.set_title("zoom on the pre-onset range" if zoom else "to the peak")
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    figs["dilation"] = os.path.join(figdir, "dilation.png")
-    fig.savefig(figs["dilation"])
-    plt.close(fig)
-
-    fig, axs = plt.subplots(2, 4, figsize=(14, 7), dpi=110)
-    s3max = max(1.0, max(float(np.nanmax(ser[f"c{i}_s3_MPa"][:kp + 1])) for i in range(1, 8)))
-    s3 = np.linspace(0, 1.1 * s3max, 50)
-    for i, ax in enumerate(axs.flat):
-        if i >= 7:
-            ax.axis("off")
-            continue
-        a1, a3 = ser[f"c{i + 1}_s1_MPa"], ser[f"c{i + 1}_s3_MPa"]
-        ax.plot(a3[:kp + 1], a1[:kp + 1], lw=0.8, label="path to peak")
-        ax.plot(a3[kp:], a1[kp:], lw=0.6, color="0.6", label="post-peak")
-        ax.plot(a3[kp], a1[kp], "r*", ms=8)
-        if envelope:
-            c, phi = envelope.get("c_MPa"), envelope.get("phi_deg")
-            if c is not None and phi is not None:
-                sp = math.sin(math.radians(phi))
-                ax.plot(s3, 2 * c * math.cos(math.radians(phi)) / (1 - sp) + (1 + sp) / (1 - sp)
-                        * s3, "k--", lw=0.8, label=f"peak envelope c={c:.2f}, $\\phi$={phi:.1f}")
-            loc = DILATION_LOCI.get(summary["set"])
-            if loc and envelope.get("sigma_c_MPa"):
-                ax.plot(s3, loc[0] * envelope["sigma_c_MPa"] + loc[1] * s3, "m:", lw=1.0,
-                        label=f"dilation locus {loc[0]}$\\sigma_c$+{loc[1]}$\\sigma_3$")
-        ax.set_title(f"{i + 1}: {CIRCLE_NAMES[i]}", fontsize=9)
-        ax.set_xlabel("$\\sigma_3$ (MPa)")
-        ax.set_ylabel("$\\sigma_1$ (MPa)")
-        if i == 0:
-            ax.legend(fontsize=6)
-    fig.tight_layout()
-    figs["stress_paths"] = os.path.join(figdir, "stress_paths.png")
-    fig.savefig(figs["stress_paths"])
-    plt.close(fig)
-
-    # crack patterns at the ends of the stages (cumulative), on the nearest dump snapshot
-    dpath = os.path.join(folder, "dump.particles")
-    if cr is not None and os.path.exists(dpath):
-        snaps = rio.read_dump(dpath)
-        for name, stg in summary["stages"].items():
-            hi = stg["steps"][1]
-            if not snaps or hi is None:
-                continue
-            snap = min(snaps, key=lambda s: abs(s.step - hi))
-            sub = cr[np.asarray(cr["step"]) <= hi]
-            path = os.path.join(figdir, f"cracks_{name}.png")
-            plots.plot_crack_map(sub, snap, path, title=f"stage {name}: cracks to step {hi} "
-                                 f"(tension {stg['tension']}, shear {stg['shear']} in stage)")
-            figs[f"cracks_{name}"] = path
-    return figs
-
-
 def report(folder, outdir=None, set_name=None, R=None, log=None, seconds=None, plots=True):
     """Analyse a run, write beam.json, beam.md and the PNGs into outdir (default: folder)."""
     outdir = outdir or folder
@@ -330,7 +215,8 @@ def report(folder, outdir=None, set_name=None, R=None, log=None, seconds=None, p
     summary["seconds"] = seconds
     env = calibrated_envelope(summary["set"])
     summary["envelope"] = env
-    figs = _plots(folder, outdir, summary, data, env) if plots else {}
+    from .plots import plot_beam    # the argument plots says whether to draw
+    figs = plot_beam(folder, outdir, summary, data, env) if plots else {}
     summary["figures"] = {k: os.path.basename(v) for k, v in figs.items()}
     with open(os.path.join(outdir, "beam.json"), "w") as f:
         json.dump(summary, f, indent=2)

@@ -13,8 +13,6 @@ C where it first falls below `post` x peak after the peak, D at the end of the t
 """
 import json
 import math
-import os
-import shutil
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -255,95 +253,6 @@ def _snapshot_at(run_dir, step):
     return min(before, key=lambda s: abs(s.step - step))
 
 
-def plot_series(runs, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7.5, 8), dpi=120, sharex=True)
-    cmap = plt.get_cmap("viridis")
-    for k, (r, ser) in enumerate(runs):
-        c = cmap(k / max(1, len(runs) - 1))
-        lab = f"{r['sigma_n_MPa']:g} MPa"
-        a1.plot(ser["shear_disp_mm"], ser["shear_stress_MPa"], color=c, lw=1.2, label=lab)
-        a1.plot(r["shear_disp_at_peak_mm"], r["peak_shear_MPa"], "o", color=c, ms=4)
-        a2.plot(ser["shear_disp_mm"], ser["dilation_mm"] * 1e3, color=c, lw=1.2, label=lab)
-    a1.set_ylabel("shear stress (MPa)")
-    a1.legend(title="normal stress", fontsize=8)
-    a1.grid(alpha=0.3)
-    a2.set_ylabel("dilation of the platen (um)")
-    a2.set_xlabel("shear displacement (mm)")
-    a2.grid(alpha=0.3)
-    a1.set_title("direct shear: shear stress and dilation vs shear displacement")
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-
-
-def plot_envelope(runs, c, phi, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    s = np.array([r["sigma_n_MPa"] for r in runs])
-    t = np.array([r["peak_shear_MPa"] for r in runs])
-    dil = np.array([r["dilation_at_peak_mm"] for r in runs]) * 1e3
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.5), dpi=120)
-    a1.plot(s, t, "o", color="k", label="peak")
-    xs = np.linspace(0, max(s.max(), 1e-3) * 1.1, 50)
-    a1.plot(xs, c + xs * math.tan(math.radians(phi)), "-", color="#d62728",
-            label=f"fit: c = {c:.3g} MPa, phi = {phi:.3g} deg")
-    a1.set_xlabel("normal stress (MPa)")
-    a1.set_ylabel("peak shear stress (MPa)")
-    a1.legend()
-    a1.grid(alpha=0.3)
-    a1.set_title("peak-strength envelope")
-    a2.plot(s, dil, "o-", color="#1f5fd6")
-    a2.set_xlabel("normal stress (MPa)")
-    a2.set_ylabel("dilation at peak (um)")
-    a2.grid(alpha=0.3)
-    a2.set_title("dilation at peak")
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-
-
-def plot_cracks_circle(runs, path):
-    """Crack counts by mode vs shear displacement; sigma1 angle vs displacement and the
-    sigma1-sigma3 path at the centre circle, peaks marked."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axs = plt.subplots(1, 3, figsize=(15, 4.8), dpi=120)
-    cmap = plt.get_cmap("viridis")
-    for k, (r, ser) in enumerate(runs):
-        c = cmap(k / max(1, len(runs) - 1))
-        lab = f"{r['sigma_n_MPa']:g} MPa"
-        x = ser["shear_disp_mm"]
-        axs[0].plot(x, ser["cracks_tension"] - ser["cracks_tension"][0], color=c, lw=1.2,
-                    label=f"{lab} tension")
-        axs[0].plot(x, ser["cracks_shear"] - ser["cracks_shear"][0], color=c, lw=1.2, ls="--")
-        kp = int(np.argmin(np.abs(ser["step"] - r["stage_steps"]["B"])))
-        axs[1].plot(x, ser["circle_angle_deg"], color=c, lw=1.0, label=lab)
-        axs[1].plot(x[kp], ser["circle_angle_deg"][kp], "o", color=c)
-        axs[2].plot(ser["circle_s3_MPa"], ser["circle_s1_MPa"], color=c, lw=1.0, label=lab)
-        axs[2].plot(ser["circle_s3_MPa"][kp], ser["circle_s1_MPa"][kp], "o", color=c)
-    axs[0].set_xlabel("shear displacement (mm)")
-    axs[0].set_ylabel("cracks (solid tension, dashed shear)")
-    axs[0].legend(fontsize=7)
-    axs[1].set_xlabel("shear displacement (mm)")
-    axs[1].set_ylabel("sigma1 direction (deg ccw from +x)")
-    axs[2].set_xlabel("sigma3 (MPa)")
-    axs[2].set_ylabel("sigma1 (MPa)")
-    axs[2].set_title("stress path, centre circle (o = peak)")
-    axs[1].set_title("sigma1 orientation, centre circle (o = peak)")
-    axs[0].set_title("cracks since the start of shearing")
-    for a in axs:
-        a.grid(alpha=0.3)
-    axs[1].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-
-
 def plot_run_stages(run, cr, ranges, outdir):
     """Crack maps at the ends of stages A-D (cumulative) and stage roses of one run."""
     from . import plots
@@ -400,12 +309,14 @@ def analyse_series(run_dirs, outdir, meta=None, json_name="direct-shear.json", p
                               [r["peak_shear_MPa"] for r in runs]) if len(runs) > 1 \
         else (float("nan"), float("nan"), float("nan"))
     if plots:
-        plot_series([(r, s) for r, s, _, _ in detail], outdir / "shear_dilation.png")
+        from . import plots as pl
+        pl.plot_shear_series([(r, s) for r, s, _, _ in detail], outdir / "shear_dilation.png")
         figs.append("shear_dilation.png")
         if len(runs) > 1:
-            plot_envelope(runs, c, phi, outdir / "envelope.png")
+            pl.plot_shear_envelope(runs, c, phi, outdir / "envelope.png")
             figs.append("envelope.png")
-        plot_cracks_circle([(r, s) for r, s, _, _ in detail], outdir / "cracks_circle.png")
+        pl.plot_shear_cracks_circle([(r, s) for r, s, _, _ in detail],
+                                    outdir / "cracks_circle.png")
         figs.append("cracks_circle.png")
         for r, _, cr, ranges in detail:
             r["figures"] = plot_run_stages(r, cr, ranges, outdir)
@@ -479,14 +390,3 @@ def report_markdown(s):
         for f in r.get("figures", []):
             L.append(f"![{f}]({f})")
     return "\n".join(L) + "\n"
-
-
-def copy_results(outdir, dest_json, dest_md=None):
-    """Copy the summary JSON (and report + figures next to dest_md)."""
-    outdir = Path(outdir)
-    shutil.copy(outdir / "direct-shear.json", dest_json)
-    if dest_md:
-        dest = Path(dest_md).parent
-        for p in outdir.glob("*.png"):
-            shutil.copy(p, dest / p.name)
-        shutil.copy(outdir / "report.md", dest_md)

@@ -3,7 +3,6 @@ got: reads doc/results/parametric.json (tools/rockdem sweep --collect) and, for 
 doc/results/calibration-ldb-clumped.json; writes a Markdown page with the numbers and a
 verdict per finding, each by a rule stated on the page."""
 import json
-import math
 from pathlib import Path
 
 from . import ToolError, envelope
@@ -80,7 +79,7 @@ def evaluate(par, ldb=None):
             phis = [p for _, _, p in envelope.secant_friction_angles(s3, s1)]
             mc = envelope.fit_mohr_coulomb(s3, s1, include_tension=False)
             lin = abs(phis[0] - phis[-1]) < 5.0
-            got += (f"; peaks (sigma3: sigma1 MPa) " +
+            got += ("; peaks (sigma3: sigma1 MPa) " +
                     ", ".join(f"{a:g}: {b:.0f}" for a, b in zip(s3, s1)) +
                     f"; Mohr-Coulomb phi = {mc.phi_deg:.1f} deg, secant phi "
                     + " -> ".join(f"{p:.1f}" for p in phis) + " deg")
@@ -332,7 +331,3 @@ def _read_json(path, what):
         return json.loads(Path(path).read_text())
     except ValueError as e:
         raise ToolError(f"'{path}' is not {what} (not valid JSON: {e})") from None
-
-
-def _finite(x):
-    return x is not None and math.isfinite(x)

@@ -2,6 +2,9 @@
 
 Plotting only: numbers come from rockdem_tools.cracks / rockdem_tools.io.
 """
+import math
+import os
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -422,3 +425,388 @@ def plot_envelope(points, path, mc=None, hb=None, sigma_t=None, lab=None, refere
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def plot_fit_convergence(candidates, keys, path, title=None):
+    """A fit's convergence: misfit per candidate, and each target's normalised residual
+    (candidates: [{"k", "misfit", "rho": [per key]}]; |rho| <= 1 is within tolerance)."""
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7.5, 7), dpi=120, sharex=True)
+    ks = [c["k"] for c in candidates]
+    a1.semilogy(ks, [max(c["misfit"], 1e-6) for c in candidates], "ko-",
+                label="misfit (sum of rho squared)")
+    a1.set_ylabel("misfit")
+    a1.legend()
+    if title:
+        a1.set_title(title)
+    a2.axhspan(-1, 1, color="0.9", label="within tolerance")
+    for i, k in enumerate(keys):
+        a2.plot(ks, [c["rho"][i] for c in candidates], "o-", label=k)
+    a2.axhline(0, color="k", lw=0.5)
+    a2.set_xlabel("candidate")
+    a2.set_ylabel("normalised residual rho (tolerances)")
+    a2.set_xticks(ks)
+    a2.legend(fontsize=8, ncol=3)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+# ------------------------------------------------------------ the axially compressed beam (rockdem_tools.beam)
+
+
+def plot_beam(folder, figdir, summary, data, envelope=None):
+    from .beam import CIRCLE_NAMES, DILATION_LOCI, ONSET_FIT, peak_index
+    from . import io as rio
+    ser, cr, geo, res = data
+    os.makedirs(figdir, exist_ok=True)
+    kp = peak_index(ser)
+    figs = {}
+    R = summary["ratio_target"]
+    st = ser["step"]
+
+    fig, ax = plt.subplots(figsize=(7, 4), dpi=120)
+    ax.plot(st, ser["force_ratio"], lw=0.8, label="measured  $\\sigma_{xx} h t / F_v$")
+    ax.axhspan(0.98 * R, 1.02 * R, color="g", alpha=0.15, label="R $\\pm$ 2 %")
+    w = summary["load_ratio_window"]
+    ax.axvline(w["from_step"], color="k", ls=":", lw=0.8)
+    ax.axvline(w["to_step"], color="r", ls="--", lw=0.8, label="peak")
+    ax.set_ylim(0.8 * R, 1.2 * R)
+    ax.set_xlabel("step")
+    ax.set_ylabel("force ratio")
+    ax.legend(fontsize=8)
+    ax.set_title(f"force ratio: mean {w['mean']:.4f}, max |dev| {100 * w['max_rel_dev']:.2f} %"
+                 " (loading window)")
+    fig.tight_layout()
+    figs["force_ratio"] = os.path.join(figdir, "force_ratio.png")
+    fig.savefig(figs["force_ratio"])
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
+    ax.plot(ser["defl_top_mm"], ser["notch_stress_MPa"], label="top gauge")
+    ax.plot(ser["defl_bot_mm"], ser["notch_stress_MPa"], label="bottom gauge")
+    ax.plot(ser["defl_top_mm"][kp], ser["notch_stress_MPa"][kp], "r*", ms=10, label="peak")
+    ax.set_xlabel("deflection at mid-span (mm, downward positive)")
+    ax.set_ylabel("notch stress $P/A + M y / I$ (MPa)")
+    ax.legend()
+    fig.tight_layout()
+    figs["notch_stress_deflection"] = os.path.join(figdir, "notch_stress_deflection.png")
+    fig.savefig(figs["notch_stress_deflection"])
+    plt.close(fig)
+
+    fig, axs = plt.subplots(1, 2, figsize=(12, 4.5), dpi=120)
+    sn, dl = ser["notch_stress_MPa"][:kp + 1], 1e3 * ser["dilation_mm"][:kp + 1]
+    on = summary["dilation_onset_MPa"]
+    fitd = summary["dilation_onset_fit"]
+    for ax, zoom in zip(axs, (False, True)):
+        ax.plot(sn, dl, lw=0.8, label="to peak")
+        if "slope_mm_per_MPa" in fitd and zoom:
+            sel = (sn >= ONSET_FIT[0] * sn[-1]) & (sn <= ONSET_FIT[1] * sn[-1])
+            a, b = np.polyfit(sn[sel], dl[sel], 1)
+            ax.plot(sn, a * sn + b, "k:", lw=0.8, label="linear fit 10-40 % of peak")
+            keep = sn <= (on if on is not None else sn[-1])
+            lo, hi = float(np.min(dl[keep])), float(np.max(dl[keep]))
+            pad = 0.5 * (hi - lo) + 1e-3
+            ax.set_ylim(lo - pad, hi + pad)
+        if on is not None:
+            ax.axvline(on, color="r", ls="--", label=f"onset {on:.2f} MPa")
+        ax.set_xlabel("notch stress (MPa)")
+        ax.set_ylabel("dilation: top - bottom deflection ($\\mu$m)")
+        ax.set_title("zoom on the pre-onset range" if zoom else "to the peak")
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    figs["dilation"] = os.path.join(figdir, "dilation.png")
+    fig.savefig(figs["dilation"])
+    plt.close(fig)
+
+    fig, axs = plt.subplots(2, 4, figsize=(14, 7), dpi=110)
+    s3max = max(1.0, max(float(np.nanmax(ser[f"c{i}_s3_MPa"][:kp + 1])) for i in range(1, 8)))
+    s3 = np.linspace(0, 1.1 * s3max, 50)
+    for i, ax in enumerate(axs.flat):
+        if i >= 7:
+            ax.axis("off")
+            continue
+        a1, a3 = ser[f"c{i + 1}_s1_MPa"], ser[f"c{i + 1}_s3_MPa"]
+        ax.plot(a3[:kp + 1], a1[:kp + 1], lw=0.8, label="path to peak")
+        ax.plot(a3[kp:], a1[kp:], lw=0.6, color="0.6", label="post-peak")
+        ax.plot(a3[kp], a1[kp], "r*", ms=8)
+        if envelope:
+            c, phi = envelope.get("c_MPa"), envelope.get("phi_deg")
+            if c is not None and phi is not None:
+                sp = math.sin(math.radians(phi))
+                ax.plot(s3, 2 * c * math.cos(math.radians(phi)) / (1 - sp) + (1 + sp) / (1 - sp)
+                        * s3, "k--", lw=0.8, label=f"peak envelope c={c:.2f}, $\\phi$={phi:.1f}")
+            loc = DILATION_LOCI.get(summary["set"])
+            if loc and envelope.get("sigma_c_MPa"):
+                ax.plot(s3, loc[0] * envelope["sigma_c_MPa"] + loc[1] * s3, "m:", lw=1.0,
+                        label=f"dilation locus {loc[0]}$\\sigma_c$+{loc[1]}$\\sigma_3$")
+        ax.set_title(f"{i + 1}: {CIRCLE_NAMES[i]}", fontsize=9)
+        ax.set_xlabel("$\\sigma_3$ (MPa)")
+        ax.set_ylabel("$\\sigma_1$ (MPa)")
+        if i == 0:
+            ax.legend(fontsize=6)
+    fig.tight_layout()
+    figs["stress_paths"] = os.path.join(figdir, "stress_paths.png")
+    fig.savefig(figs["stress_paths"])
+    plt.close(fig)
+
+    # crack patterns at the ends of the stages (cumulative), on the nearest dump snapshot
+    dpath = os.path.join(folder, "dump.particles")
+    if cr is not None and os.path.exists(dpath):
+        snaps = rio.read_dump(dpath)
+        for name, stg in summary["stages"].items():
+            hi = stg["steps"][1]
+            if not snaps or hi is None:
+                continue
+            snap = min(snaps, key=lambda s: abs(s.step - hi))
+            sub = cr[np.asarray(cr["step"]) <= hi]
+            path = os.path.join(figdir, f"cracks_{name}.png")
+            plot_crack_map(sub, snap, path, title=f"stage {name}: cracks to step {hi} "
+                                 f"(tension {stg['tension']}, shear {stg['shear']} in stage)")
+            figs[f"cracks_{name}"] = path
+    return figs
+
+
+# ------------------------------------------------------------ the direct-shear series (rockdem_tools.directshear)
+
+
+def plot_shear_series(runs, path):
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7.5, 8), dpi=120, sharex=True)
+    cmap = plt.get_cmap("viridis")
+    for k, (r, ser) in enumerate(runs):
+        c = cmap(k / max(1, len(runs) - 1))
+        lab = f"{r['sigma_n_MPa']:g} MPa"
+        a1.plot(ser["shear_disp_mm"], ser["shear_stress_MPa"], color=c, lw=1.2, label=lab)
+        a1.plot(r["shear_disp_at_peak_mm"], r["peak_shear_MPa"], "o", color=c, ms=4)
+        a2.plot(ser["shear_disp_mm"], ser["dilation_mm"] * 1e3, color=c, lw=1.2, label=lab)
+    a1.set_ylabel("shear stress (MPa)")
+    a1.legend(title="normal stress", fontsize=8)
+    a1.grid(alpha=0.3)
+    a2.set_ylabel("dilation of the platen (um)")
+    a2.set_xlabel("shear displacement (mm)")
+    a2.grid(alpha=0.3)
+    a1.set_title("direct shear: shear stress and dilation vs shear displacement")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def plot_shear_envelope(runs, c, phi, path):
+    s = np.array([r["sigma_n_MPa"] for r in runs])
+    t = np.array([r["peak_shear_MPa"] for r in runs])
+    dil = np.array([r["dilation_at_peak_mm"] for r in runs]) * 1e3
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.5), dpi=120)
+    a1.plot(s, t, "o", color="k", label="peak")
+    xs = np.linspace(0, max(s.max(), 1e-3) * 1.1, 50)
+    a1.plot(xs, c + xs * math.tan(math.radians(phi)), "-", color="#d62728",
+            label=f"fit: c = {c:.3g} MPa, phi = {phi:.3g} deg")
+    a1.set_xlabel("normal stress (MPa)")
+    a1.set_ylabel("peak shear stress (MPa)")
+    a1.legend()
+    a1.grid(alpha=0.3)
+    a1.set_title("peak-strength envelope")
+    a2.plot(s, dil, "o-", color="#1f5fd6")
+    a2.set_xlabel("normal stress (MPa)")
+    a2.set_ylabel("dilation at peak (um)")
+    a2.grid(alpha=0.3)
+    a2.set_title("dilation at peak")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def plot_shear_cracks_circle(runs, path):
+    """Crack counts by mode vs shear displacement; sigma1 angle vs displacement and the
+    sigma1-sigma3 path at the centre circle, peaks marked."""
+    fig, axs = plt.subplots(1, 3, figsize=(15, 4.8), dpi=120)
+    cmap = plt.get_cmap("viridis")
+    for k, (r, ser) in enumerate(runs):
+        c = cmap(k / max(1, len(runs) - 1))
+        lab = f"{r['sigma_n_MPa']:g} MPa"
+        x = ser["shear_disp_mm"]
+        axs[0].plot(x, ser["cracks_tension"] - ser["cracks_tension"][0], color=c, lw=1.2,
+                    label=f"{lab} tension")
+        axs[0].plot(x, ser["cracks_shear"] - ser["cracks_shear"][0], color=c, lw=1.2, ls="--")
+        kp = int(np.argmin(np.abs(ser["step"] - r["stage_steps"]["B"])))
+        axs[1].plot(x, ser["circle_angle_deg"], color=c, lw=1.0, label=lab)
+        axs[1].plot(x[kp], ser["circle_angle_deg"][kp], "o", color=c)
+        axs[2].plot(ser["circle_s3_MPa"], ser["circle_s1_MPa"], color=c, lw=1.0, label=lab)
+        axs[2].plot(ser["circle_s3_MPa"][kp], ser["circle_s1_MPa"][kp], "o", color=c)
+    axs[0].set_xlabel("shear displacement (mm)")
+    axs[0].set_ylabel("cracks (solid tension, dashed shear)")
+    axs[0].legend(fontsize=7)
+    axs[1].set_xlabel("shear displacement (mm)")
+    axs[1].set_ylabel("sigma1 direction (deg ccw from +x)")
+    axs[2].set_xlabel("sigma3 (MPa)")
+    axs[2].set_ylabel("sigma1 (MPa)")
+    axs[2].set_title("stress path, centre circle (o = peak)")
+    axs[1].set_title("sigma1 orientation, centre circle (o = peak)")
+    axs[0].set_title("cracks since the start of shearing")
+    for a in axs:
+        a.grid(alpha=0.3)
+    axs[1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+# ------------------------------------------------------------ a specimen (rockdem_tools.specimen)
+
+
+def plot_specimen(atoms, bonds, path, title=None, scale=1e3):
+    from matplotlib.collections import LineCollection, PatchCollection
+    from matplotlib.patches import Circle
+
+    mols, counts = np.unique(atoms["mol"], return_counts=True)
+    multi = set(mols[counts >= 2].tolist())
+    rng = np.random.default_rng(7)
+    colour = {m: rng.uniform(0.25, 0.95, 3) for m in multi}
+    x, y, r = atoms["x"] * scale, atoms["y"] * scale, atoms["d"] / 2 * scale
+    faces = [colour[m] if m in multi else (0.85, 0.85, 0.85) for m in atoms["mol"]]
+    fig, ax = plt.subplots(figsize=(6, 6 * max(1.0, (y.max() - y.min()) / max(x.max() - x.min(), 1e-12))
+                                    ** 0.5))
+    pc = PatchCollection([Circle((a, b), c) for a, b, c in zip(x, y, r)], facecolors=faces,
+                         edgecolors="0.4", linewidths=0.2)
+    ax.add_collection(pc)
+    if len(bonds):
+        pos = {int(i): (a, b) for i, a, b in zip(atoms["id"], x, y)}
+        segs = [(pos[int(i)], pos[int(j)]) for i, j in zip(bonds["i"], bonds["j"])
+                if int(i) in pos and int(j) in pos]
+        ax.add_collection(LineCollection(segs, colors="k", linewidths=0.3))
+    ax.set_xlim(x.min() - r.max(), x.max() + r.max())
+    ax.set_ylim(y.min() - r.max(), y.max() + r.max())
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_title(title or "specimen: clumps coloured, free disks grey, bonds black")
+    fig.tight_layout()
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+# ------------------------------------------------------------ a parametric study (rockdem_tools.sweep)
+
+
+def plot_sweep_study(name, entry, path):
+    vals = entry["values"]
+    numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals)
+    x = np.asarray(vals, float) if numeric else np.arange(len(vals))
+    fig, axs = plt.subplots(2, 2, figsize=(9, 7))
+    panels = (("ratio_t_c", "sigma_t / sigma_c"), ("lateral_strain_80", "lateral strain at 80 % peak"),
+              ("sigma_c_MPa", "sigma_c (MPa)"), ("sigma_t_MPa", "sigma_t (MPa)"))
+    for ax, (q, lab) in zip(axs.flat, panels):
+        m = np.array([np.nan if a is None else a for a in entry[q]["mean"]], float)
+        s = np.array([np.nan if a is None else a for a in entry[q]["sd"]], float)
+        ax.errorbar(x, m, yerr=s, marker="o", capsize=3)
+        ax.set_ylabel(lab)
+        ax.set_xlabel(entry["parameter"])
+        if not numeric:
+            ax.set_xticks(x)
+            ax.set_xticklabels([str(v) for v in vals])
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"{name}: {entry['base']}, {entry['seeds']} seeds per point "
+                 f"(mean +- sd), {entry['width_mm']:g} x {entry['height_mm']:g} mm")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+# ------------------------------------------------------------ benchmarks (bench/*.py)
+
+
+def plot_bench_pareto(res, path, xlabel="wall time (s)"):
+    """Run time against error of one parameter's values, the default marked (bench pareto)."""
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    ax.plot(res["wall_s"], res["error"], "o-", color="C0")
+    for v, w, e in zip(res["values"], res["wall_s"], res["error"]):
+        ax.annotate(f"{v:g}", (w, e), textcoords="offset points", xytext=(4, 4), fontsize=8)
+    if res["default"] in res["values"]:
+        k = res["values"].index(res["default"])
+        ax.plot([res["wall_s"][k]], [res["error"][k]], "s", ms=11, mfc="none", color="C3",
+                label=f"default {res['parameter']} = {res['default']:g}")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(res["error_definition_short"])
+    ax.set_yscale("symlog", linthresh=1e-4)
+    ax.set_title(f"run time against error: {res['parameter']}")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot_bench_resolution(res, path, set_name):
+    """Three panels against the disks (log): sigma_c and sigma_t mean +- sd over the seeds, and
+    the CPU seconds of one test; the decks' default size marked."""
+    rows = res["sizes"]
+    n = [r["disks"] for r in rows]
+    fig, axs = plt.subplots(1, 3, figsize=(13, 4))
+    for ax, key, label in ((axs[0], "sigma_c", "UCS sigma_c (MPa)"),
+                           (axs[1], "sigma_t", "Brazilian sigma_t (MPa)")):
+        xs = [x for x, r in zip(n, rows) if r[key + "_mean"] is not None]
+        m = [r[key + "_mean"] for r in rows if r[key + "_mean"] is not None]
+        sd = [r[key + "_sd"] or 0.0 for r in rows if r[key + "_mean"] is not None]
+        ax.errorbar(xs, m, yerr=sd, fmt="o-", capsize=4)
+        for x, r in zip(n, rows):
+            if r[key + "_mean"] is not None:
+                ax.annotate(f"{r['seeds']} seed{'s' if r['seeds'] > 1 else ''}",
+                            (x, r[key + "_mean"]), textcoords="offset points", xytext=(5, 5),
+                            fontsize=7)
+        ax.set_ylabel(label)
+    cpu = [r["ucs_cpu_s"] for r in rows]
+    axs[2].plot(n, cpu, "o-", label="UCS")
+    axs[2].plot(n, [r["genesis_cpu_s"] for r in rows], "s--", label="genesis")
+    bz = [(x, r["braz_cpu_s"]) for x, r in zip(n, rows) if r["braz_cpu_s"]]
+    axs[2].plot([b[0] for b in bz], [b[1] for b in bz], "^:", label="Brazilian")
+    axs[2].set_yscale("log")
+    axs[2].set_ylabel("CPU seconds (1 rank)")
+    axs[2].legend()
+    for ax in axs:
+        ax.set_xscale("log")
+        ax.set_xlabel("disks")
+        ax.grid(alpha=0.3)
+        if res["default"]:
+            ax.axvline(res["default"], color="C3", lw=0.8, ls="--")
+    fig.suptitle(f"resolution: {res.get('set', set_name)} specimens W x 2W, same strain rate "
+                 f"(dashed: the decks' default size)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_bench_time_to_answer(sets, path):
+    """CPU seconds against the largest shift of the means, per lever (bench time-to-answer)."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for s, marker in zip(sets, "os^D"):
+        for name, L in s["levers"].items():
+            if L["max_rel_err"] is None:
+                continue
+            ax.plot(L["cpu_s"], 100 * L["max_rel_err"], marker, label=f"{s['set']}: {name}")
+    ax.axhline(1.0, color="grey", lw=0.8, ls="--", label="1 % of the slow reference")
+    ax.set_xlabel("CPU time of the ensemble's tests (s)")
+    ax.set_ylabel("largest shift of sigma_c, E, sigma_t means (%)")
+    ax.set_title("time to answer: CPU against error, per lever")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_bench_platen_speed(out, err, default, q, path):
+    """Wall time of one test against the error, per platen speed (bench quasistatic)."""
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    ax.loglog(out["wall_s"], [max(e, 1e-4) for e in err], "o-", label="UCS: sigma_c, E")
+    for v, w, e in zip(out["values"], out["wall_s"], err):
+        ax.annotate(f"{v:g}", (w, max(e, 1e-4)), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        if abs(v - default) < 1e-12:
+            ax.plot([w], [max(e, 1e-4)], "r*", ms=14, label=f"deck default {default:g} m/s")
+    if "brazilian" in out:
+        b = out["brazilian"]
+        ax.loglog(b["wall_s"], [max(e, 1e-4) for e in b["error"]], "s--", label="Brazilian: sigma_t")
+    ax.axhline(0.01, color="gray", lw=0.8, ls=":")
+    ax.set_xlabel("wall time of one test (s, this machine)")
+    ax.set_ylabel("relative error vs slowest run")
+    ax.set_title(f"platen speed (m/s): {q['set']} {q['width_mm']:g} x {q['height_mm']:g} mm")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

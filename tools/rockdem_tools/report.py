@@ -26,7 +26,7 @@ import numpy as np
 from . import ToolError, __version__
 from . import envelope as env
 from . import labtests as lt
-from .progress import Progress, ThermoStream, format_duration    # noqa: F401 (re-exported)
+from .progress import format_duration
 
 TARGETS_FILE = Path(__file__).resolve().parents[2] / "inputs" / "targets" / "calibration.yaml"
 

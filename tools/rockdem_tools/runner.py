@@ -52,6 +52,27 @@ def read_parameters(name):
     return out
 
 
+def parameter_vars(pset, params):
+    """-var settings that replace micro-parameters of a set: {"ec": 1.5e9} -> {"p_ec": ...};
+    a name the set does not have, or a value that is not a positive finite number, is refused."""
+    if not params:
+        return {}
+    known = read_parameters(pset)
+    out = {}
+    for k, v in params.items():
+        if k not in known or k == "set":
+            raise RunError(f"parameter '{k}' is not a micro-parameter of set '{pset}' "
+                           f"(known: {', '.join(n for n in known if n != 'set')})")
+        try:
+            x = float(v)
+        except (TypeError, ValueError):
+            x = float("nan")
+        if not (x >= 0 and x < float("inf")):
+            raise RunError(f"parameter '{k}' = {v!r} must be a finite number >= 0")
+        out[f"p_{k}"] = repr(x)
+    return out
+
+
 def lmp_binary():
     lmp = os.environ.get("ROCKDEM_LMP")
     if not lmp or not os.path.exists(lmp):
@@ -102,6 +123,46 @@ def run_lammps(deck, workdir, np_ranks=1, variables=None, timeout=600, check=Tru
     if check and proc.returncode != 0:
         raise RunError(f"LAMMPS failed (rc {proc.returncode}):\n{res.output[-4000:]}")
     return res
+
+
+class Launch:
+    """What launch() measured: exit status, screen output, the log's text, wall and CPU
+    seconds of the child (and its ranks), its peak resident memory."""
+
+    def __init__(self, returncode, output, log_text, wall_s, cpu_s, max_rss_bytes):
+        self.returncode, self.output, self.log_text = returncode, output, log_text
+        self.wall_s, self.cpu_s, self.max_rss_bytes = wall_s, cpu_s, max_rss_bytes
+
+    def error_line(self):
+        """LAMMPS's first ERROR line, else the end of the output."""
+        m = re.findall(r"ERROR.*", self.log_text + self.output)
+        return m[0] if m else (self.output[-2000:] or "(no output)")
+
+
+def launch(args, variables=None, log=None, np_ranks=1, cwd=None):
+    """Run the LAMMPS binary with args and -var settings (under mpirun for np_ranks > 1, not
+    bound to cores: these machines are shared) in cwd, by default a temporary folder; log: the
+    log file (its text is returned). For the benchmarks, which time and size whole runs."""
+    import tempfile
+    cmd = [lmp_binary(), *args]
+    if log is not None:
+        cmd += ["-log", str(log)]
+    for k, v in (variables or {}).items():
+        cmd += ["-var", k, repr(v) if isinstance(v, float) else str(v)]
+    if np_ranks > 1:
+        cmd = ["mpirun", "-np", str(np_ranks), "--oversubscribe", "--bind-to", "none"] + cmd
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    t0 = time.time()
+    with tempfile.TemporaryDirectory(prefix="rockdem-run-") as tmp:
+        proc = subprocess.Popen(cmd, cwd=cwd or tmp, stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, env=env)
+        out = proc.stdout.read().decode(errors="replace")
+        _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.time() - t0
+    text = Path(log).read_text() if log is not None and Path(log).exists() else ""
+    return Launch(os.waitstatus_to_exitcode(status), out, text, wall,
+                  usage.ru_utime + usage.ru_stime, usage.ru_maxrss * 1024)
 
 
 def run_deck(deck, variables, workdir, log_name="log.lammps", np_ranks=1, label=None,
@@ -269,21 +330,26 @@ def _store(path, key, results):
 
 def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.025,
                        braz_speed=0.05, jobs=1, quiet=False, resume=True, checkpoint=None,
-                       jaws="flat", clump_select="centre", stamping=None, loading=None):
+                       jaws="flat", clump_select="centre", stamping=None, loading=None,
+                       params=None):
     """Genesis, then every compression test and the Brazilian on that specimen.
     Returns {'genesis': {...}, 'tests': [{'kind', 'sigma3', 'dir', 'results'}...]}.
     resume: a call killed part way and made again with the same arguments keeps the specimen
     and the finished tests and resumes genesis and the others from their checkpoints
     (resume=False starts every step afresh). jaws: the Brazilian's platens, flat or curved (ISRM jaws,
     run in brazilian-curved/). loading: the decks' platen control as -var settings, e.g.
-    {"loading": "quasistatic", "qs_max": 8} (None: their constant-speed default)."""
+    {"loading": "quasistatic", "qs_max": 8} (None: their constant-speed default). params:
+    micro-parameters that replace the set's, {name: value} without the p_ (e.g. {"ec": 1.5e9}),
+    given to every deck as -var p_NAME (the set's files hold index variables)."""
     if jaws not in ("flat", "curved"):
         raise RunError(f"jaws = {jaws!r} must be 'flat' or 'curved'")
     out = Path(out)
     spec_dir = out / "specimen"
     spec = spec_dir / "specimen.restart"
+    pvars = parameter_vars(pset, params)
     gkey = {"set": pset, "width": width, "height": height, "seed": seed,
-            "params": read_parameters(pset), "decks": genesis_decks_hash()}
+            "params": dict(read_parameters(pset), **(params or {})),
+            "decks": genesis_decks_hash()}
     gkey.update(stamping_vars(clump_select, **(stamping or {})))
     g = _reuse(spec_dir / "genesis.json", gkey) if resume and spec.exists() else None
     if g is None:
@@ -291,9 +357,9 @@ def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), 
             for f in spec_dir.glob("genesis-checkpoint*"):
                 f.unlink()
         g = genesis(pset, width, height, seed, spec_dir, quiet=quiet, checkpoint=checkpoint,
-                    clump_select=clump_select, stamping=stamping)
+                    clump_select=clump_select, stamping=stamping, deck_vars=pvars)
         _store(spec_dir / "genesis.json", gkey, g)
-    jobs_list = [("compression", s3, out / (f"ucs" if s3 == 0 else f"biaxial-{s3 / 1e6:g}MPa"))
+    jobs_list = [("compression", s3, out / ("ucs" if s3 == 0 else f"biaxial-{s3 / 1e6:g}MPa"))
                  for s3 in sigma3s] + [("brazilian", 0.0,
                                    out / ("brazilian" if jaws == "flat" else f"brazilian-{jaws}"))]
 
@@ -318,10 +384,10 @@ def run_specimen_tests(pset, seed, width, height, out, sigma3s=(0.0, 2e6, 3e6), 
                 (d / "clumps.rigid").write_bytes(rigid.read_bytes())
             if kind == "compression":
                 r = compression(pset, spec, s3, speed, d, quiet=quiet, checkpoint=checkpoint,
-                                deck_vars=loading)
+                                deck_vars=dict(loading or {}, **pvars))
             else:
                 r = brazilian(pset, spec, braz_speed, d, quiet=quiet, checkpoint=checkpoint,
-                              jaws=jaws, deck_vars=loading)
+                              jaws=jaws, deck_vars=dict(loading or {}, **pvars))
             _store(d / "result.json", key, r)
         return {"kind": kind, "sigma3": s3, "dir": str(d), "results": r}
 

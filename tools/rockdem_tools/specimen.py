@@ -111,40 +111,6 @@ def summarize(atoms, bonds, genesis=None):
     return out
 
 
-def plot_specimen(atoms, bonds, path, title=None, scale=1e3):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.collections import LineCollection, PatchCollection
-    from matplotlib.patches import Circle
-
-    mols, counts = np.unique(atoms["mol"], return_counts=True)
-    multi = set(mols[counts >= 2].tolist())
-    rng = np.random.default_rng(7)
-    colour = {m: rng.uniform(0.25, 0.95, 3) for m in multi}
-    x, y, r = atoms["x"] * scale, atoms["y"] * scale, atoms["d"] / 2 * scale
-    faces = [colour[m] if m in multi else (0.85, 0.85, 0.85) for m in atoms["mol"]]
-    fig, ax = plt.subplots(figsize=(6, 6 * max(1.0, (y.max() - y.min()) / max(x.max() - x.min(), 1e-12))
-                                    ** 0.5))
-    pc = PatchCollection([Circle((a, b), c) for a, b, c in zip(x, y, r)], facecolors=faces,
-                         edgecolors="0.4", linewidths=0.2)
-    ax.add_collection(pc)
-    if len(bonds):
-        pos = {int(i): (a, b) for i, a, b in zip(atoms["id"], x, y)}
-        segs = [(pos[int(i)], pos[int(j)]) for i, j in zip(bonds["i"], bonds["j"])
-                if int(i) in pos and int(j) in pos]
-        ax.add_collection(LineCollection(segs, colors="k", linewidths=0.3))
-    ax.set_xlim(x.min() - r.max(), x.max() + r.max())
-    ax.set_ylim(y.min() - r.max(), y.max() + r.max())
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (mm)")
-    ax.set_ylabel("y (mm)")
-    ax.set_title(title or "specimen: clumps coloured, free disks grey, bonds black")
-    fig.tight_layout()
-    fig.savefig(path, dpi=150)
-    plt.close(fig)
-
-
 def report(spec_dir, out=None):
     """specimen.json + specimen.png in out (default the specimen folder)."""
     spec_dir = Path(spec_dir)
@@ -155,6 +121,7 @@ def report(spec_dir, out=None):
     s = summarize(atoms, bonds, g)
     out.mkdir(parents=True, exist_ok=True)
     (out / "specimen.json").write_text(json.dumps(s, indent=2) + "\n")
+    from .plots import plot_specimen
     plot_specimen(atoms, bonds, out / "specimen.png",
                   title=f"{s.get('set', 'specimen')}: {s['disks']} disks, {s['clumps']} clumps, "
                         f"{s['bonds']} bonds")

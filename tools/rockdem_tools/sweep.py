@@ -33,8 +33,6 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-import numpy as np
-
 from . import ToolError, cracks, report, runner
 from . import io as rio
 
@@ -330,33 +328,6 @@ def summarize(spec, records):
     return entry
 
 
-def plot_study(name, entry, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    vals = entry["values"]
-    numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals)
-    x = np.asarray(vals, float) if numeric else np.arange(len(vals))
-    fig, axs = plt.subplots(2, 2, figsize=(9, 7))
-    panels = (("ratio_t_c", "sigma_t / sigma_c"), ("lateral_strain_80", "lateral strain at 80 % peak"),
-              ("sigma_c_MPa", "sigma_c (MPa)"), ("sigma_t_MPa", "sigma_t (MPa)"))
-    for ax, (q, lab) in zip(axs.flat, panels):
-        m = np.array([np.nan if a is None else a for a in entry[q]["mean"]], float)
-        s = np.array([np.nan if a is None else a for a in entry[q]["sd"]], float)
-        ax.errorbar(x, m, yerr=s, marker="o", capsize=3)
-        ax.set_ylabel(lab)
-        ax.set_xlabel(entry["parameter"])
-        if not numeric:
-            ax.set_xticks(x)
-            ax.set_xticklabels([str(v) for v in vals])
-        ax.grid(alpha=0.3)
-    fig.suptitle(f"{name}: {entry['base']}, {entry['seeds']} seeds per point "
-                 f"(mean +- sd), {entry['width_mm']:g} x {entry['height_mm']:g} mm")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
 def run_sweeps(specs, out, jobs=2, quiet=True, collect=None, log=say):
     """Run every (study, value, seed) not yet finished, jobs at a time; then write each study's
     summary.json + PNG under out/<study>/ and, when collect is given, merge the studies into
@@ -406,7 +377,8 @@ def run_sweeps(specs, out, jobs=2, quiet=True, collect=None, log=say):
         entry["runs_finished"] = len(recs)
         studies[s["study"]] = entry
         _write_atomic(out / s["study"] / "summary.json", entry)
-        plot_study(s["study"], entry, out / s["study"] / f"{s['study']}.png")
+        from .plots import plot_sweep_study
+        plot_sweep_study(s["study"], entry, out / s["study"] / f"{s['study']}.png")
     if collect:
         collect = Path(collect)
         old = _done(collect) or {}
