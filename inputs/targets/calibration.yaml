@@ -32,6 +32,20 @@ sulfaset-recal:
     E_GPa: [abs, 0.5, lab]
   notes: "ensemble means against the laboratory mean +- sd of doc/parameter-sets.md"
 
+# sulfaset-clumped fitted to the laboratory values by tools/rockdem fit
+# (inputs/targets/sulfaset-lab.yaml): the acceptance of the fit, against the laboratory
+sulfaset-lab:
+  lab: {sigma_c_MPa: 11.6, sigma_c_MPa_sd: 1.0, sigma_t_MPa: 2.6, sigma_t_MPa_sd: 0.3,
+        E_GPa: 2.5, E_GPa_sd: 0.5, nu: 0.31, c_MPa: 2.95, phi_deg: 35.1, m_b: 5.07}
+  reference: {}
+  acceptance:
+    sigma_c_MPa: [abs, 1.0, lab]
+    sigma_t_MPa: [abs, 0.3, lab]
+    E_GPa: [abs, 0.5, lab]
+    c_MPa: [rel, 0.10, lab]
+    phi_deg: [abs, 2.0, lab]
+  notes: "fitted set (doc/fit.md): ensemble means against the laboratory mean +- sd, c within 10 %, phi within 2 deg"
+
 ldb-clumped:
   lab: {sigma_c_MPa: 200.0, sigma_t_MPa: 9.5, phi_deg: 50.0, sigma_t_over_sigma_c: 0.05}
   reference: {}

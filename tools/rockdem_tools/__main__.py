@@ -189,7 +189,7 @@ def _loading(args):
 
 
 def _cmd_calibrate(args):
-    from . import calibrate, report
+    from . import calibrate
     seeds = args.seeds
     sig3 = [s * 1e6 for s in args.sigma3]
     summary, wall = calibrate.calibrate(args.set, seeds, args.width, args.height, args.outdir,
@@ -203,6 +203,33 @@ def _cmd_calibrate(args):
                                                   "clump_max": args.clump_max},
                                         loading=_loading(args))
     print(f"wrote {args.outdir}/report.md ({wall:.0f} s)")
+    return 0
+
+
+def _cmd_fit(args):
+    from . import fit
+    spec = fit.load_spec(args.targets)
+    if args.jobs:
+        spec["jobs"] = args.jobs
+    out = args.outdir or f"results/fit-{spec['name']}"
+    rec = fit.fit(spec, out, force=args.force, results_dir=args.results,
+                  validate=not args.no_validate)
+    for k, a in rec["achieved"].items():
+        if a["target"] is None:
+            continue
+        print(f"  {k:12s} {a['mean']:.4g} +- {a['se']:.2g} (target {a['target']:g} +- "
+              f"{a['tol']:.3g}): {'within' if a['within'] else 'OUTSIDE'}")
+    print(f"wrote {rec['params_file']}, {out}/fit.json, {out}/report.md, {out}/convergence.png")
+    return 0
+
+
+def _cmd_predict(args):
+    from . import predict
+    rec = predict.predict(args.set, args.outdir, width=args.width, sigmas=args.sigmas,
+                          seed=args.seed, jobs=args.jobs, beam_L=args.beam_L,
+                          beam_h=args.beam_h, results_dir=args.results)
+    print(json.dumps({k: rec[k] for k in ("set", "c_MPa", "phi_deg", "peak_notch_stress_MPa",
+                                          "dilation_onset_MPa")}, indent=2))
     return 0
 
 
@@ -442,6 +469,36 @@ def build_parser():
     bm.add_argument("--np", type=_pos_int, default=1, help="MPI ranks (1)")
     bm.add_argument("--spec", default=None, help="genesis folder to reuse (default: make one)")
     bm.set_defaults(func=_cmd_beam)
+
+    ft = sub.add_parser("fit", help="automatic calibration: micro-parameters from laboratory "
+                        "properties (a targets file, doc/fit.md), validated on fresh seeds")
+    ft.add_argument("targets", help="targets file (YAML), e.g. inputs/targets/sulfaset-lab.yaml")
+    ft.add_argument("-o", "--outdir", default=None, help="fit folder (results/fit-<name>); "
+                    "the same call again resumes a killed fit there")
+    ft.add_argument("--results", default=None,
+                    help="folder for the contract JSON (results_json of the targets file)")
+    ft.add_argument("--jobs", type=_pos_int, default=None, help="runs side by side (file, 2)")
+    ft.add_argument("--no-validate", action="store_true",
+                    help="skip the fresh-seed check (achieved then holds the fit seeds' means)")
+    ft.add_argument("--force", action="store_true",
+                    help="replace a fit of other settings in the folder")
+    ft.set_defaults(func=_cmd_fit)
+
+    pr = sub.add_parser("predict", help="blind predictions of a fitted set: the direct shear "
+                        "series (the reference's normal stresses) and the compressed beam")
+    pr.add_argument("--set", required=True, help="parameter set (inputs/params/<set>.lmp)")
+    pr.add_argument("-o", "--outdir", default=None, help="folder (results/predict-<set>)")
+    pr.add_argument("--width", type=_pos_float, default=0.0508,
+                    help="direct-shear specimen width, m (0.0508, the reference's)")
+    pr.add_argument("--sigmas", default="0.001,0.1,0.5,1.0,1.5,1.85,2.1",
+                    help="normal stresses, MPa (the reference's)")
+    pr.add_argument("--beam-L", type=_pos_float, default=0.1, help="beam length, m (0.1)")
+    pr.add_argument("--beam-h", type=_pos_float, default=0.022, help="beam height, m (0.022)")
+    pr.add_argument("--seed", type=int, default=1, help="seed (1)")
+    pr.add_argument("--jobs", type=_pos_int, default=2, help="runs side by side (2)")
+    pr.add_argument("--results", default=None,
+                    help="folder for predict-<set>.json (e.g. doc/results)")
+    pr.set_defaults(func=_cmd_predict)
 
     ds = sub.add_parser("directshear", help="direct shear box series: genesis, one run per "
                         "normal stress, envelope, crack stages, report")

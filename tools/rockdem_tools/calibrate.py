@@ -48,19 +48,22 @@ def _guard_folder(out, settings, force):
 
 def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.025,
               braz_speed=0.05, jobs=2, json_name=None, title=None, command=None, resume=False,
-              jaws="flat", clump_select="centre", stamping=None, force=False, loading=None):
+              jaws="flat", clump_select="centre", stamping=None, force=False, loading=None,
+              params=None):
     """Run the ensemble and write <out>/report.md and the summary JSON; returns the summary.
     resume=True keeps what a killed call with the same arguments had finished and resumes its
     tests from their checkpoints (runner.run_specimen_tests); False starts afresh. A folder
-    that holds another calibration is refused unless force (which removes it first)."""
-    runner.read_parameters(pset)    # fails early with a clear message for an unknown set
+    that holds another calibration is refused unless force (which removes it first). params:
+    micro-parameters that replace the set's ({"ec": 1.5e9}: runner.parameter_vars)."""
+    runner.parameter_vars(pset, params)    # fails early for an unknown set or parameter
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     settings = json.loads(json.dumps({
         "set": pset, "seeds": list(seeds), "width_m": width, "height_m": height,
         "sigma3_Pa": list(sigma3s), "speed_m_s": speed, "braz_speed_m_s": braz_speed,
         "jaws": jaws, "stamping": runner.stamping_vars(clump_select, **(stamping or {})),
-        "json_name": json_name, **({"loading": loading} if loading else {})}))
+        "json_name": json_name, **({"loading": loading} if loading else {}),
+        **({"params": params} if params else {})}))
     _guard_folder(out, settings, force)
     t0 = time.time()
     seeds = list(seeds)
@@ -74,7 +77,7 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
                                          sigma3s=sigma3s, speed=speed, braz_speed=braz_speed,
                                          jobs=inner, resume=resume, jaws=jaws,
                                          clump_select=clump_select, stamping=stamping,
-                                         loading=loading)
+                                         loading=loading, params=params)
 
     with ThreadPoolExecutor(max_workers=max(1, outer)) as ex:
         runs = list(ex.map(one, seeds))
@@ -98,6 +101,7 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
             "sigma3_MPa": [s * 1e-6 for s in sigma3s],
             "genesis": [r["genesis"] for r in runs],
             "loading": loading or {"loading": "constant"},
+            "params": dict(runner.read_parameters(pset), **(params or {})),
             "cpu_s": sum(r["genesis"].get("cpu_seconds", 0.0) for r in runs)
             + sum(t["results"].get("cpu_seconds", 0.0) for r in runs for t in r["tests"])}
     wall = time.time() - t0
@@ -107,13 +111,29 @@ def calibrate(pset, seeds, width, height, out, sigma3s=(0.0, 2e6, 3e6), speed=0.
     return summary, wall
 
 
-def demo(out=None, pset="sulfaset-clumped", width=0.015, height=0.03, seed=1, jobs=2):
-    """The main job: one sulfaset-clumped specimen, UCS, biaxial at 2 and 3 MPa and Brazilian,
-    envelope, report; prints the table next to the laboratory and reference values and writes
-    OUT/demo.json with the time it took (bench/demo.py keeps that record in bench/results)."""
+FITTED = "sulfaset-lab"    # the shipped fit of the laboratory values (doc/fit.md)
+
+
+def demo(out=None, pset="sulfaset-clumped", width=0.015, height=0.03, seed=1, jobs=2,
+         fitted=FITTED):
+    """The main job, on one specimen per set (UCS, biaxial at 2 and 3 MPa, Brazilian, envelope,
+    report): first the fitted synthetic rock (the shipped set `fitted`, made by tools/rockdem
+    fit) against the laboratory, in OUT/fitted/; then the reference's own micro-parameters
+    (pset) against the reference model, in OUT/. Prints both tables and writes OUT/demo.json
+    with the time it took (bench/demo.py keeps that record in bench/results)."""
     out = Path(out) if out else Path("results") / "demo"
     t0 = time.time()
     # the demo's folder is its own: a demo with other options replaces the last one (said)
+    parts = []
+    if fitted:
+        fs, _ = calibrate(fitted, [seed], width, height, out / "fitted", jobs=jobs, force=True,
+                          json_name="summary.json",
+                          title=f"ROCKDEM demo: the fitted rock {fitted} against the laboratory",
+                          command="tools/rockdem demo")
+        parts.append(("fitted", fs))
+        print(f"\n1. The fitted synthetic rock ({fitted}, micro-parameters from "
+              "tools/rockdem fit) against the laboratory:")
+        print(report.format_table(fs))
     summary, wall = calibrate(pset, [seed], width, height, out, jobs=jobs, force=True,
                               json_name="summary.json",
                               title="ROCKDEM calibration demo: sulfaset-clumped",
@@ -121,11 +141,18 @@ def demo(out=None, pset="sulfaset-clumped", width=0.015, height=0.03, seed=1, jo
     seconds = time.time() - t0
     disks = summary.get("disks") if isinstance(summary, dict) else None
     (out / "demo.json").write_text(json.dumps({"seconds": seconds, "disks": disks,
-                                               "set": pset, "width_mm": width * 1e3,
+                                               "set": pset, "fitted_set": fitted,
+                                               "width_mm": width * 1e3,
                                                "height_mm": height * 1e3}, indent=2) + "\n")
+    print(f"\n{2 if fitted else 1}. The reference's micro-parameters ({pset}) against the "
+          "reference model:")
     print(report.format_table(summary))
-    print("one specimen of 15 x 30 mm at 0.025 m/s here; the 10-seed contract ensemble "
-          "(30 x 60 mm, the reference's 0.2 m/s) meets sigma_c, E, c and phi and misses "
-          "sigma_t (the disk breaks next to its platens): doc/results/README.md")
-    print(f"report: {out / 'report.md'}  ({seconds:.0f} s)")
+    print("one specimen of 15 x 30 mm at 0.025 m/s per set here: a single seed scatters "
+          "(sigma_t above all); the fit's 10 fresh seeds and the 10-seed contract ensemble "
+          "(30 x 60 mm, the reference's 0.2 m/s): doc/results/README.md")
+    if fitted:
+        print(f"reports: {out / 'fitted' / 'report.md'} and {out / 'report.md'}  "
+              f"({seconds:.0f} s)")
+    else:
+        print(f"report: {out / 'report.md'}  ({seconds:.0f} s)")
     return summary
