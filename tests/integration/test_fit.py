@@ -220,3 +220,18 @@ def test_front_door_errors(tmp_path):
                            timeout=120)
         assert r.returncode == 1 and msg in r.stderr and "Traceback" not in r.stderr, \
             (args, r.stderr)
+
+
+def test_a_fit_goes_on_with_more_evaluations(tmp_path):
+    s = fit.load_spec(SULFASET)
+    s["search"]["max_evaluations"] = 8
+    whole = fit.fit(s, tmp_path / "whole", evaluate=stand_in(s, noise=0.05),
+                    params_dir=tmp_path / "p1", validate=False)
+    short = fit.load_spec(SULFASET)
+    short["search"]["max_evaluations"] = 4
+    first = fit.fit(short, tmp_path / "on", evaluate=stand_in(s, noise=0.05),
+                    params_dir=tmp_path / "p2", validate=False)
+    assert len(first["iterations"]) == 4
+    more = fit.fit(s, tmp_path / "on", evaluate=stand_in(s, noise=0.05),
+                   params_dir=tmp_path / "p2", validate=False)
+    assert [i["params"] for i in more["iterations"]] == [i["params"] for i in whole["iterations"]]
