@@ -7,10 +7,16 @@ For each set and seed one specimen (genesis, shared by every lever: its CPU is c
 apart), then the UCS and the Brazilian under each lever:
   reference  constant speed, --slow x slower than the decks' default (the slow reference)
   default    the decks' constant default speeds
+  planar     the default speeds, the clump bodies integrated about z only
+             (-var rigid_integrate planar: fix rock/rigid's integrate planar)
   quasistatic-N  the slow speed as the base, up to N x it while fix rock/quasistatic finds
              the specimen in equilibrium (-var loading quasistatic -var qs_max N)
 Each lever's error: the largest relative shift of the ensemble means of sigma_c, E and
-sigma_t from the reference's. Resumable: a finished run is kept (runner's result.json).
+sigma_t from the reference's. Seed 1 also runs a 2 MPa biaxial test per lever; the UCS logs of
+every seed and that biaxial give each lever's Modify share of the loop (LAMMPS's timing
+breakdown). The "new" lever of the contract: --new, else the cheapest lever within 1 % of the
+reference, else the cheapest other than the reference and the default. Resumable: a finished
+run is kept (runner's result.json).
 
 Run with `tools/rockdem bench time-to-answer [--sets ...] [--seeds N] [--width W --height H]`."""
 import argparse
@@ -23,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rockdem_tools import io as rio
 from rockdem_tools import plots, report, runner
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -31,7 +38,8 @@ QUANTITIES = ("sigma_c_MPa", "E_GPa", "sigma_t_MPa")
 
 def levers(default_speed, braz_speed, slow, qs_maxes, qs_ratio):
     out = [("reference", default_speed / slow, braz_speed / slow, None),
-           ("default", default_speed, braz_speed, None)]
+           ("default", default_speed, braz_speed, None),
+           ("planar", default_speed, braz_speed, {"rigid_integrate": "planar"})]
     for m in qs_maxes:
         out.append((f"quasistatic-{m:g}", default_speed / slow, braz_speed / slow,
                     {"loading": "quasistatic", "qs_max": m, "qs_ratio": qs_ratio}))
@@ -47,14 +55,20 @@ def one_seed(pset, seed, width, height, root, lever_list):
         d = base / name
         if k > 0 and not (d / "specimen").exists():
             shutil.copytree(base / lever_list[0][0] / "specimen", d / "specimen")
-        run = runner.run_specimen_tests(pset, seed, width, height, d, sigma3s=(0.0,),
+        run = runner.run_specimen_tests(pset, seed, width, height, d,
+                                        sigma3s=(0.0, 2e6) if seed == 1 else (0.0,),
                                         speed=speed, braz_speed=bspeed, quiet=True, jobs=1,
                                         loading=loading)
         if k == 0:
             out["genesis_cpu_s"] = run["genesis"].get("cpu_seconds", 0.0)
-        vals, cpu = {}, 0.0
+        vals, cpu, timing = {}, 0.0, {}
         for t in run["tests"]:
             td = Path(t["dir"])
+            test = "biaxial" if t["kind"] == "compression" and t["sigma3"] > 0 else (
+                "ucs" if t["kind"] == "compression" else "brazilian")
+            timing[test] = rio.timing_breakdown(td / "log.lammps")["sections_s"]
+            if test == "biaxial":
+                continue    # seed 1's biaxial is for the Modify share only
             cpu += t["results"].get("cpu_seconds", 0.0)
             dv = report.load_test(t["kind"], td / "timeseries.txt", seed=seed,
                                   log=td / "log.lammps")["derived"]
@@ -63,7 +77,7 @@ def one_seed(pset, seed, width, height, root, lever_list):
                 vals["E_GPa"] = dv.get("E_GPa")
             else:
                 vals["sigma_t_MPa"] = dv.get("sigma_t_MPa")
-        out["levers"][name] = {"cpu_s": cpu, **vals}
+        out["levers"][name] = {"cpu_s": cpu, "timing": timing, **vals}
     return out
 
 
@@ -74,12 +88,34 @@ def mean_se(v):
     return float(v.mean()), float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else 0.0
 
 
+def modify_share(rows):
+    """Modify / all sections, summed over the seeds' logs of each test kind."""
+    out = {}
+    for test in ("ucs", "biaxial", "brazilian"):
+        secs = [r["timing"][test] for r in rows if test in r.get("timing", {})]
+        tot = sum(sum(s.values()) for s in secs)
+        if tot > 0:
+            out[test] = sum(s.get("Modify", 0.0) for s in secs) / tot
+    return out
+
+
+def pick_new(levers_of_set, name=None):
+    """The lever reported as the new default: name, else the cheapest within 1 % of the
+    reference, else the cheapest other than the reference and the default."""
+    if name:
+        return levers_of_set[name]
+    cand = {n: L for n, L in levers_of_set.items() if n not in ("reference", "default")}
+    ok = [L for L in cand.values() if L["max_rel_err"] is not None and L["max_rel_err"] <= 0.01]
+    return min(ok or cand.values(), key=lambda L: L["cpu_s"], default=None)
+
+
 def summarise(pset, seeds, per_seed, lever_list):
     out = {"set": pset, "seeds": seeds, "levers": {}}
     for name, speed, bspeed, loading in lever_list:
         rows = [s["levers"][name] for s in per_seed]
         L = {"cpu_s": float(sum(r["cpu_s"] for r in rows)), "speed_m_s": speed,
-             "braz_speed_m_s": bspeed, "loading": loading or {"loading": "constant"}}
+             "braz_speed_m_s": bspeed, "loading": loading or {"loading": "constant"},
+             "modify_share": modify_share(rows)}
         for q in QUANTITIES:
             L[q] = dict(zip(("mean", "se"), mean_se([r.get(q) for r in rows])))
         out["levers"][name] = L
@@ -108,6 +144,9 @@ def main():
     ap.add_argument("--qs-max", default="8", help="comma-separated largest factors to try")
     ap.add_argument("--qs-ratio", type=float, default=1e-3)
     ap.add_argument("--jobs", type=int, default=2, help="seeds side by side")
+    ap.add_argument("--levers", default="",
+                    help="comma-separated levers to run (default all; reference is always run)")
+    ap.add_argument("--new", default="", help="the lever reported as new (see above)")
     ap.add_argument("--workdir", default="results/time-to-answer")
     ap.add_argument("--json", default=str(ROOT / "bench" / "results" / "time-to-answer.json"))
     a = ap.parse_args()
@@ -116,6 +155,15 @@ def main():
                  "a positive --width and --height")
     lever_list = levers(a.speed, a.braz_speed, a.slow,
                         [float(x) for x in a.qs_max.split(",")], a.qs_ratio)
+    if a.levers:
+        want = {"reference"} | set(a.levers.split(","))
+        unknown = want - {n for n, *_ in lever_list}
+        if unknown:
+            ap.error(f"unknown lever(s) {', '.join(sorted(unknown))} (valid: "
+                     f"{', '.join(n for n, *_ in lever_list)})")
+        lever_list = [lv for lv in lever_list if lv[0] in want]
+    if a.new and a.new not in {n for n, *_ in lever_list}:
+        ap.error(f"--new {a.new} is not among the levers run")
     root = Path(a.workdir)
     t0 = time.time()
     sets = []
@@ -127,16 +175,22 @@ def main():
         sets.append(summarise(pset, a.seeds, per_seed, lever_list))
     rec = {"benchmark": "time-to-answer", "width_m": a.width, "height_m": a.height,
            "seeds": a.seeds, "slow_factor": a.slow, "wall_s": time.time() - t0, "sets": [],
-           "levers": [], "by_set": sets,
+           "levers": [], "modify_share": {}, "modify_share_by_set": {}, "by_set": sets,
            "note": "CPU of the UCS and Brazilian tests; genesis, shared by the levers, apart"}
     for s in sets:
-        ref, dflt = s["levers"]["reference"], s["levers"]["default"]
-        best = min((L for n, L in s["levers"].items() if n.startswith("quasistatic")),
-                   key=lambda L: L["cpu_s"], default=None)
+        ref, dflt = s["levers"]["reference"], s["levers"].get("default")
+        best = pick_new(s["levers"], a.new or None)
+        if best is not None:
+            best_name = next(n for n, L in s["levers"].items() if L is best)
+            rec["modify_share_by_set"][s["set"]] = dict(best["modify_share"], lever=best_name)
+            if not rec["modify_share"]:    # the contract's {ucs, biaxial}: the first set's
+                rec["modify_share"] = dict(rec["modify_share_by_set"][s["set"]], set=s["set"])
         rec["sets"].append({
             "set": s["set"], "seeds": s["seeds"], "reference_cpu_s": ref["cpu_s"],
-            "default_before_cpu_s": dflt["cpu_s"], "new_cpu_s": best["cpu_s"] if best else None,
-            "speedup": dflt["cpu_s"] / best["cpu_s"] if best else None,
+            "default_before_cpu_s": dflt["cpu_s"] if dflt else None,
+            "new_lever": best_name if best else None,
+            "new_cpu_s": best["cpu_s"] if best else None,
+            "speedup": dflt["cpu_s"] / best["cpu_s"] if best and dflt else None,
             "sigma_c_rel_err": best["rel_err"]["sigma_c_MPa"] if best else None,
             "E_rel_err": best["rel_err"]["E_GPa"] if best else None,
             "sigma_t_rel_err": best["rel_err"]["sigma_t_MPa"] if best else None})

@@ -16,12 +16,18 @@ platen among damped clumps: LAMMPS allows only one rigid fix with a granular pai
 #include "fix_rock_rigid.h"
 
 #include "atom.h"
+#include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "group.h"
+#include "math_extra.h"
 
 #include "physics/dynamics.h"
 #include "rock_args.h"
 
+#include "RIGID/rigid_const.h"
+
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -32,6 +38,7 @@ namespace {
 std::vector<char *> args_tmp;
 double alpha_tmp, alpha2_tmp;
 std::string group2_tmp;
+bool planar_tmp;
 
 double damping_value(const char *word, const char *what, Error *error, LAMMPS *lmp)
 {
@@ -41,42 +48,76 @@ double damping_value(const char *word, const char *what, Error *error, LAMMPS *l
   return a;
 }
 
-// how many words the damping keywords take (no side effects: the base-class arguments may be
-// evaluated in any order)
-int nstrip(int narg, char **arg)
+// index of the first fix rigid/small word: after "damping alpha" and the optional
+// "damping/group GROUP alpha2" and "integrate STYLE" (no side effects: the base-class
+// arguments may be evaluated in any order)
+int first_base_word(int narg, char **arg)
 {
-  return (narg > 5 && strcmp(arg[5], "damping/group") == 0) ? 5 : 2;
+  int i = 5;
+  while (i < narg) {
+    if (strcmp(arg[i], "damping/group") == 0)
+      i += 3;
+    else if (strcmp(arg[i], "integrate") == 0)
+      i += 2;
+    else
+      break;
+  }
+  return std::min(i, narg);
 }
 
-// the arguments for fix rigid/small: the damping keywords taken out
+int nstrip(int narg, char **arg)
+{
+  return narg > 5 ? first_base_word(narg, arg) - 3 : 2;
+}
+
+// the arguments for fix rigid/small: our keywords taken out
 char **strip_damping(int narg, char **arg, Error *error, LAMMPS *lmp)
 {
   if (narg < 6 || strcmp(arg[3], "damping") != 0)
     error->all(FLERR,
                "Fix rock/rigid: expected 'fix ID group rock/rigid damping alpha bodystyle ...'");
   alpha_tmp = damping_value(arg[4], "damping alpha", error, lmp);
-  int first = 5;
   group2_tmp.clear();
   alpha2_tmp = alpha_tmp;
-  if (strcmp(arg[5], "damping/group") == 0) {
-    if (narg < 9)
-      error->all(FLERR, "Fix rock/rigid: expected 'damping/group GROUP alpha2' before the "
-                        "bodystyle");
-    group2_tmp = arg[6];
-    alpha2_tmp = damping_value(arg[7], "damping/group alpha2", error, lmp);
-    first = 8;
+  planar_tmp = false;
+  int i = 5;
+  while (i < narg) {
+    if (strcmp(arg[i], "damping/group") == 0) {
+      if (i + 3 > narg)
+        error->all(FLERR,
+                   "Fix rock/rigid: expected 'damping/group GROUP alpha2' before the "
+                   "bodystyle");
+      group2_tmp = arg[i + 1];
+      alpha2_tmp = damping_value(arg[i + 2], "damping/group alpha2", error, lmp);
+      i += 3;
+    } else if (strcmp(arg[i], "integrate") == 0) {
+      if (i + 2 > narg)
+        error->all(FLERR,
+                   "Fix rock/rigid: expected 'integrate planar|quaternion' before the "
+                   "bodystyle");
+      if (strcmp(arg[i + 1], "planar") == 0)
+        planar_tmp = true;
+      else if (strcmp(arg[i + 1], "quaternion") != 0)
+        error->all(FLERR, "Fix rock/rigid: integrate must be planar or quaternion, got '{}'",
+                   arg[i + 1]);
+      i += 2;
+    } else
+      break;
   }
+  if (i >= narg) error->all(FLERR, "Fix rock/rigid: expected a bodystyle after the keywords");
   args_tmp.clear();
-  for (int i = 0; i < narg; i++)
-    if (i < 3 || i >= first) args_tmp.push_back(arg[i]);
+  for (int k = 0; k < narg; k++)
+    if (k < 3 || k >= i) args_tmp.push_back(arg[k]);
   return args_tmp.data();
 }
 }    // namespace
 
 FixRockRigid::FixRockRigid(LAMMPS *lmp, int narg, char **arg) :
     FixRigidSmall(lmp, narg - nstrip(narg, arg), strip_damping(narg, arg, lmp->error, lmp)),
-    alpha(alpha_tmp), alpha2(alpha2_tmp), group2bit(0)
+    alpha(alpha_tmp), alpha2(alpha2_tmp), group2bit(0), planar(planar_tmp)
 {
+  if (planar && domain->dimension != 2)
+    error->all(FLERR, "Fix rock/rigid: integrate planar needs a 2d simulation (dimension 2)");
   if (!group2_tmp.empty()) {
     const int ig = group->find(group2_tmp);
     if (ig < 0)
@@ -113,4 +154,61 @@ void FixRockRigid::damp_bodies()
     b->fcm[1] = ROCKDEM::local_damping(b->fcm[1], b->vcm[1], a);
     b->torque[2] = ROCKDEM::local_damping(b->torque[2], b->omega[2], a);
   }
+}
+
+/* ----------------------------------------------------------------------
+   integrate planar: clumps of coplanar disks turn about z only, so the body step needs
+   omega_z = L_z / I_zz and one exact rotation of the quaternion, not fix rigid/small's 3D
+   Richardson iteration; the rest (members' positions and velocities, communication, virial)
+   is rigid/small's own
+------------------------------------------------------------------------- */
+
+void FixRockRigid::initial_integrate(int vflag)
+{
+  if (!planar) {
+    FixRigidSmall::initial_integrate(vflag);
+    return;
+  }
+  for (int ibody = 0; ibody < nlocal_body; ibody++) {
+    Body *b = &body[ibody];
+    const double dtfm = dtf / b->mass;
+    for (int d = 0; d < 3; d++) {
+      b->vcm[d] += dtfm * b->fcm[d];
+      b->xcm[d] += dtv * b->vcm[d];
+    }
+    b->angmom[2] += dtf * b->torque[2];
+    b->omega[0] = b->omega[1] = 0.0;
+    b->omega[2] = b->angmom[2] *
+        ROCKDEM::planar_inverse_izz(b->ex_space, b->ey_space, b->ez_space, b->inertia);
+    ROCKDEM::planar_rotate_quat(b->quat, dtv * b->omega[2]);
+    MathExtra::q_to_exyz(b->quat, b->ex_space, b->ey_space, b->ez_space);
+  }
+  v_init(vflag);
+  commflag = RigidConst::INITIAL;
+  comm->forward_comm(this, 29);
+  set_xv();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixRockRigid::final_integrate()
+{
+  if (!planar) {
+    FixRigidSmall::final_integrate();
+    return;
+  }
+  if (!earlyflag) compute_forces_and_torques();
+  enforce2d();
+  for (int ibody = 0; ibody < nlocal_body; ibody++) {
+    Body *b = &body[ibody];
+    const double dtfm = dtf / b->mass;
+    for (int d = 0; d < 3; d++) b->vcm[d] += dtfm * b->fcm[d];
+    b->angmom[2] += dtf * b->torque[2];
+    b->omega[0] = b->omega[1] = 0.0;
+    b->omega[2] = b->angmom[2] *
+        ROCKDEM::planar_inverse_izz(b->ex_space, b->ey_space, b->ez_space, b->inertia);
+  }
+  commflag = RigidConst::FINAL;
+  comm->forward_comm(this, 10);
+  set_v();
 }

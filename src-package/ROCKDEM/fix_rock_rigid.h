@@ -21,6 +21,8 @@ class FixRockRigid : public FixRigidSmall {
  public:
   FixRockRigid(class LAMMPS *, int, char **);
   void setup(int) override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
 
  protected:
   void compute_forces_and_torques() override;
@@ -28,6 +30,7 @@ class FixRockRigid : public FixRigidSmall {
  private:
   double alpha, alpha2;    // all bodies; those whose owning atom is in group2bit
   int group2bit;
+  bool planar;    // integrate planar: turn about z only (no quaternion iteration)
   void damp_bodies();
 };
 

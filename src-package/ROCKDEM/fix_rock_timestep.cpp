@@ -154,12 +154,25 @@ void FixRockTimestep::check_disks()
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
   const double dt = update->dt;
+  // screening pass, without branches in the loop: a non-finite value makes the sum non-finite,
+  // and a NaN speed fails the comparison, so a clean rank skips the exact pass below
+  int suspect = 0;
+  // |v| dt > 0.1 R  <=>  100 v.v dt^2 > R^2; screened a little wider than the exact test
+  const double dt2 = 100.0 * dt * dt * (1.0 + 1e-9);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double sum = x[i][0] + x[i][1] + x[i][2] + f[i][0] + f[i][1] + f[i][2];
+    if (omega) sum += omega[i][0] + omega[i][1] + omega[i][2];
+    if (torque) sum += torque[i][0] + torque[i][1] + torque[i][2];
+    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    suspect |= !std::isfinite(sum) | !(v2 * dt2 <= radius[i] * radius[i]);
+  }
   // worst offence on this rank: 2 = non-finite, 1 = runaway; the lowest tag among the worst
   int kind = 0;
   tagint who = 0;
   double what = 0.0;
   const char *field = "";
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = 0; suspect && i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const char *bad = nullptr;
     for (int d = 0; d < 3 && !bad; d++) {

@@ -121,3 +121,129 @@ def test_bad_damping_group(lmp):
     res = lmp(two_clump_deck(0.7, 0.0, 1.0, 0.0).replace("damping/group g2", "damping/group gx"),
               check=False, subdir="nogroup")
     assert "Fix rock/rigid: damping/group group gx does not exist" in res.error_message()
+
+
+# ---------------------------------------------------------------- integrate planar
+
+# an L-shaped 3-disk clump across x = 0 (the boundary between two ranks), spinning about its
+# centroid at OMEGA while it drifts
+L_CLUMP = [(-R, 0.0), (R, 0.0), (R, 2 * R)]
+OMEGA, DRIFT = 40.0, (0.01, -0.02)
+STEPS_SPIN, DT_SPIN = 4000, 2e-6
+
+
+def spin_deck(integrate, newton="on", steps=STEPS_SPIN, restart_in=None, restart_out=None):
+    xc = sum(p[0] for p in L_CLUMP) / 3
+    yc = sum(p[1] for p in L_CLUMP) / 3
+    if restart_in:
+        d = header(newton=newton) + f"read_restart {restart_in}\n"
+    else:
+        d = header(newton=newton) + f"""
+region box block -0.05 0.05 -0.05 0.05 -0.5 0.5
+create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
+"""
+        for x, y in L_CLUMP:
+            d += f"create_atoms 1 single {x} {y} 0.0\n"
+        d += f"""
+set type 1 diameter {2 * R}
+set type 1 density/disc {RHO}
+set atom * mol 1
+"""
+        for i, (x, y) in enumerate(L_CLUMP, start=1):
+            vx, vy = DRIFT[0] - OMEGA * (y - yc), DRIFT[1] + OMEGA * (x - xc)
+            d += f"set atom {i} vx {vx} vy {vy}\n"
+    d += f"""
+pair_style rock/contact
+pair_coeff * * 1.4e9 2.5 0.5
+neigh_modify exclude molecule/intra all
+comm_modify cutoff {6 * R}
+fix rb all rock/rigid damping 0.0 integrate {integrate} molecule
+fix 2d all enforce2d
+compute ke all ke
+variable x1 equal x[1]
+variable y1 equal y[1]
+variable x2 equal x[2]
+variable y2 equal y[2]
+timestep {DT_SPIN}
+thermo_style custom step v_x1 v_y1 v_x2 v_y2 c_ke
+thermo_modify format float %.17g
+thermo {steps}
+run {steps}
+"""
+    if restart_out:
+        d += f"write_restart {restart_out}\n"
+    return d
+
+
+def spin_rate():
+    """The body's angular velocity: the members' velocities give L = sum m d^2 OMEGA (their own
+    spins are 0); the body's I_zz adds the members' own moments, which fix rigid/small takes as
+    spheres' 2/5 m R^2 when no infile gives the disc mass properties."""
+    xc, yc = sum(p[0] for p in L_CLUMP) / 3, sum(p[1] for p in L_CLUMP) / 3
+    d2 = sum((x - xc) ** 2 + (y - yc) ** 2 for x, y in L_CLUMP)
+    return OMEGA * d2 / (d2 + 3 * 0.4 * R * R)
+
+
+def spin_angle(th):
+    """The angle of the member 1 -> 2 vector at the end, relative to its start (+x)."""
+    return math.atan2(th["v_y2"][-1] - th["v_y1"][-1], th["v_x2"][-1] - th["v_x1"][-1])
+
+
+def test_planar_free_spin_turns_by_omega_t(lmp):
+    """A free clump, integrate planar: it turns by exactly omega t, its centroid drifts at its
+    speed and the kinetic energy stays; fix rigid/small's quaternion path agrees closely."""
+    t, w = STEPS_SPIN * DT_SPIN, spin_rate()
+    planar = lmp(spin_deck("planar"), subdir="planar").thermo()
+    quat = lmp(spin_deck("quaternion"), subdir="quat").thermo()
+    expect = math.remainder(w * t, 2 * math.pi)
+    assert math.remainder(spin_angle(planar) - expect, 2 * math.pi) == pytest.approx(0, abs=1e-11)
+    assert math.remainder(spin_angle(quat) - expect, 2 * math.pi) == pytest.approx(0, abs=1e-6)
+    assert planar["c_ke"][-1] == pytest.approx(planar["c_ke"][0], rel=1e-12)
+    # member 1 at the end: centroid drifted plus the offset turned by omega t
+    xc, yc = sum(p[0] for p in L_CLUMP) / 3, sum(p[1] for p in L_CLUMP) / 3
+    dx, dy = L_CLUMP[0][0] - xc, L_CLUMP[0][1] - yc
+    c, s = math.cos(w * t), math.sin(w * t)
+    assert planar["v_x1"][-1] == pytest.approx(xc + DRIFT[0] * t + c * dx - s * dy, abs=1e-15)
+    assert planar["v_y1"][-1] == pytest.approx(yc + DRIFT[1] * t + s * dx + c * dy, abs=1e-15)
+
+
+@pytest.mark.parametrize("newton,nranks", [("on", 2), ("off", 1), ("off", 2)])
+def test_planar_same_on_ranks_and_newton(lmp, newton, nranks):
+    """The clump spans the two ranks' boundary: the same trajectory to round-off."""
+    ref = lmp(spin_deck("planar"), subdir="ref").thermo()
+    got = lmp(spin_deck("planar", newton=newton), np_ranks=nranks, subdir="got").thermo()
+    for k in ("v_x1", "v_y1", "v_x2", "v_y2"):
+        assert got[k][-1] == pytest.approx(ref[k][-1], abs=1e-15), k
+
+
+@pytest.mark.parametrize("nranks", [1, 2])
+def test_planar_restart_continues(lmp, nranks, tmp_path):
+    """Half the steps, write_restart, read_restart and the other half: the same end."""
+    ref = lmp(spin_deck("planar"), subdir="ref").thermo()
+    first = tmp_path / "half.restart"
+    lmp(spin_deck("planar", steps=STEPS_SPIN // 2, restart_out=first), np_ranks=nranks,
+        subdir="first")
+    got = lmp(spin_deck("planar", steps=STEPS_SPIN // 2, restart_in=first), np_ranks=nranks,
+              subdir="second").thermo()
+    for k in ("v_x1", "v_y1", "v_x2", "v_y2"):
+        assert got[k][-1] == pytest.approx(ref[k][-1], abs=1e-14), k
+
+
+def test_planar_pushed_bodies_as_quaternion(lmp):
+    """Forces and body damping: integrate planar moves the bodies as fix rigid/small does."""
+    alpha, force, v0 = 0.7, 2.0e-3, 1.0e-3
+    th = lmp(two_clump_deck(alpha, 0.0, force, v0, extra="integrate planar ")).thermo()
+    mass = 2 * RHO * math.pi * R * R
+    t = 1000 * 1e-5
+    assert th["c_v1"][-1] == pytest.approx(v0 + (1 - alpha) * force / mass * t, rel=1e-9)
+    assert th["c_v2"][-1] == pytest.approx(v0 + force / mass * t, rel=1e-9)
+
+
+def test_bad_integrate(lmp):
+    res = lmp(spin_deck("sideways"), check=False, subdir="word")
+    assert ("Fix rock/rigid: integrate must be planar or quaternion, got 'sideways'"
+            in res.error_message())
+    res = lmp(spin_deck("planar").replace("dimension 2", "dimension 3")
+              .replace("density/disc", "density"), check=False, subdir="dim3")
+    assert ("Fix rock/rigid: integrate planar needs a 2d simulation (dimension 2)"
+            in res.error_message())

@@ -271,3 +271,41 @@ def test_sweep_paths_are_the_callers(tmp_path):
         assert ((tmp_path / d) / "log.lammps").exists() and ((tmp_path / d) / "timeseries.txt").exists()
     assert set(p.name for p in ROOT.iterdir()) == before, "nothing new in the repository"
     assert not (ROOT / "rel").exists()
+
+
+def test_grain_studies_as_the_reference_built_them():
+    """clump_grains (cap 1 = the plain twin, then caps on the disks per clump) and
+    cluster_grains (caps only: its plain twin is clump_grains' cap 1) are judged by the rules
+    of findings 8 and 6, with the ratio's standard error on the page."""
+    import copy
+    from findings_data import PAR, st
+    from rockdem_tools import findings
+    par = copy.deepcopy(PAR)
+    par["studies"]["clump_grains"] = st("cap", [1, 2, 4], [0.17, 0.12, 0.08], [5e-4, 8e-4, 2e-3],
+                                        [180, 600, 2000], [30, 60, 150], seeds=10,
+                                        extra={"disks": {"mean": [888, 1650, 2740]}})
+    par["studies"]["clump_grains"]["ratio_t_c"]["n"] = [10, 10, 10]
+    par["studies"]["cluster_grains"] = st("cap", [2, 4], [0.15, 0.12], [6e-4, 9e-4], [200, 250],
+                                          [30, 30], seeds=10)
+    fs = {x["n"]: x for x in findings.evaluate(par)}
+    g8, g6 = fs["8g"], fs["6g"]
+    assert g8["verdict"] == "reproduced", g8
+    # sd 0.01 over 10 runs: standard error 0.003
+    assert "max 4: 0.080 ± 0.003 (2740 disks)" in g8["got"] and "plain: 0.170" in g8["got"]
+    assert "sigma_c x 11.11, sigma_t x 5.00, lateral strain x 4.00" in g8["got"]
+    assert g6["verdict"] == "reproduced", g6
+    assert "plain: 0.170" in g6["got"] and "max 4: 0.120" in g6["got"]
+    # the largest clumps' ratio above 0.10, or sigma_t rising more than sigma_c: not reproduced
+    bad = copy.deepcopy(par)
+    bad["studies"]["clump_grains"]["ratio_t_c"]["mean"][-1] = 0.15
+    assert {x["n"]: x for x in findings.evaluate(bad)}["8g"]["verdict"] == "**not reproduced**"
+    bad = copy.deepcopy(par)
+    bad["studies"]["clump_grains"]["sigma_t_MPa"]["mean"][-1] = 3000
+    assert {x["n"]: x for x in findings.evaluate(bad)}["8g"]["verdict"] == "**not reproduced**"
+    # clusters whose ratio does not fall
+    bad = copy.deepcopy(par)
+    bad["studies"]["cluster_grains"]["ratio_t_c"]["mean"] = [0.18, 0.19]
+    assert {x["n"]: x for x in findings.evaluate(bad)}["6g"]["verdict"] == "**not reproduced**"
+    # without the plain twin the cluster study has no row
+    del par["studies"]["clump_grains"]
+    assert "6g" not in {x["n"] for x in findings.evaluate(par)}

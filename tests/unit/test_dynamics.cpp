@@ -172,3 +172,71 @@ TEST(Dynamics, RotationalStiffnessAboutAPivot)
     EXPECT_NEAR(ROCKDEM::rotational_stiffness_about(k, d[0], d[1]), direct, 1e-12 * direct);
   }
 }
+
+/* ------------------------------------------------------------------ planar rigid-body step */
+
+namespace {
+// rotation matrix (body to space) of a unit quaternion (w, x, y, z), row-major
+void quat_matrix(const double *q, double m[3][3])
+{
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  m[0][0] = w * w + x * x - y * y - z * z;
+  m[0][1] = 2 * (x * y - w * z);
+  m[0][2] = 2 * (x * z + w * y);
+  m[1][0] = 2 * (x * y + w * z);
+  m[1][1] = w * w - x * x + y * y - z * z;
+  m[1][2] = 2 * (y * z - w * x);
+  m[2][0] = 2 * (x * z - w * y);
+  m[2][1] = 2 * (y * z + w * x);
+  m[2][2] = w * w - x * x - y * y + z * z;
+}
+}    // namespace
+
+TEST(PlanarRigid, QuaternionTurnsTheBodyAboutSpaceZ)
+{
+  // any orientation (not only one about z): the step is R <- Rz(theta) R
+  double q[4] = {0.6, -0.2, 0.5, 0.3};
+  const double n = std::sqrt(0.36 + 0.04 + 0.25 + 0.09);
+  for (double &c : q) c /= n;
+  double before[3][3], after[3][3];
+  quat_matrix(q, before);
+  const double theta = 0.37;
+  planar_rotate_quat(q, theta);
+  quat_matrix(q, after);
+  const double c = std::cos(theta), s = std::sin(theta);
+  for (int j = 0; j < 3; j++) {
+    EXPECT_NEAR(after[0][j], c * before[0][j] - s * before[1][j], 1e-15);
+    EXPECT_NEAR(after[1][j], s * before[0][j] + c * before[1][j], 1e-15);
+    EXPECT_NEAR(after[2][j], before[2][j], 1e-15);
+  }
+  EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-15);
+}
+
+TEST(PlanarRigid, StepsAddUpToTheAngleTurned)
+{
+  // a free body spinning at omega: a million steps of omega dt turn it by omega t
+  double q[4] = {1.0, 0.0, 0.0, 0.0};
+  const double omega = 3.0, dt = 1.0e-6;
+  const int n = 1000000;
+  for (int i = 0; i < n; i++) planar_rotate_quat(q, omega * dt);
+  const double angle = 2.0 * std::atan2(q[3], q[0]);
+  EXPECT_NEAR(std::remainder(angle - omega * dt * n, 2 * M_PI), 0.0, 1e-9);
+  EXPECT_EQ(q[1], 0.0);
+  EXPECT_EQ(q[2], 0.0);
+}
+
+TEST(PlanarRigid, InverseIzzOfAPlanarBodyInAnyPrincipalFrame)
+{
+  // principal moments of a planar body: two in-plane axes and z (Izz = Ixx + Iyy); the axis
+  // along z may be any of the three body axes, and the in-plane ones at any angle
+  const double ip[2] = {2.0e-9, 5.0e-9}, izz = ip[0] + ip[1], phi = 0.8;
+  const double c = std::cos(phi), s = std::sin(phi);
+  const double a[3] = {c, s, 0.0}, b[3] = {-s, c, 0.0}, z[3] = {0.0, 0.0, 1.0};
+  const double idiag_z_last[3] = {ip[0], ip[1], izz};
+  EXPECT_NEAR(planar_inverse_izz(a, b, z, idiag_z_last), 1.0 / izz, 1e-12 / izz);
+  const double idiag_z_first[3] = {izz, ip[0], ip[1]};
+  EXPECT_NEAR(planar_inverse_izz(z, a, b, idiag_z_first), 1.0 / izz, 1e-12 / izz);
+  // a zero moment about an in-plane axis (coplanar points) is skipped, not divided by
+  const double idiag_zero[3] = {0.0, ip[1], izz};
+  EXPECT_NEAR(planar_inverse_izz(a, b, z, idiag_zero), 1.0 / izz, 1e-12 / izz);
+}

@@ -182,10 +182,14 @@ def _nonneg_int(text):
 
 
 def _loading(args):
-    """The decks' platen control from --loading/--qs-max/--qs-ratio (None: constant speed)."""
-    if args.loading == "constant":
-        return None
-    return {"loading": "quasistatic", "qs_max": args.qs_max, "qs_ratio": args.qs_ratio}
+    """The decks' platen control and clump integration from --loading/--qs-max/--qs-ratio and
+    --rigid-integrate (None: constant speed, fix rigid/small's quaternion step)."""
+    out = {}
+    if args.loading != "constant":
+        out = {"loading": "quasistatic", "qs_max": args.qs_max, "qs_ratio": args.qs_ratio}
+    if args.rigid_integrate != "quaternion":
+        out["rigid_integrate"] = args.rigid_integrate
+    return out or None
 
 
 def _cmd_calibrate(args):
@@ -372,6 +376,9 @@ def build_parser():
                      help="quasistatic: the largest speed factor (8)")
     cal.add_argument("--qs-ratio", type=_fraction, default=1e-3,
                      help="quasistatic: the mean force ratio held below (1e-3)")
+    cal.add_argument("--rigid-integrate", choices=["quaternion", "planar"], default="quaternion",
+                     help="clump bodies: fix rigid/small's quaternion step, or the planar one "
+                          "(fix rock/rigid integrate planar; faster)")
     cal.add_argument("--jobs", type=_pos_int, default=2, help="runs side by side")
     cal.add_argument("-o", "--outdir", required=True, help="output folder")
     cal.add_argument("--json-name", default=None, help="summary name (calibration-<set>.json)")

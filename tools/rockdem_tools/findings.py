@@ -53,6 +53,44 @@ def _verdict(ok):
     return "reproduced" if ok else ("**not reproduced**" if ok is not None else "no data")
 
 
+def _se(study, q, i):
+    """Standard error of the mean of point i (sd / sqrt(n), n the runs of that point)."""
+    sd = _sd(study, q)[i]
+    n = (study[q].get("n") or [study.get("seeds")] * len(study["values"]))[i]
+    return None if sd is None or not n else sd / n ** 0.5
+
+
+def _grains(par, name, kind):
+    """A grain study built as the reference built its own (max disks per group, smaller disks
+    so that the mean group diameter stays the plain disks'): its points, with the plain twin
+    (clump_grains' cap 1) in front when the study itself does not hold it. None without data."""
+    st = par.get("studies", {})
+    s = st.get(name)
+    if not s:
+        return None
+    base = st.get("clump_grains")
+    if s["values"][0] != 1 and base and base["values"][0] == 1:
+        s = dict(s, values=[1] + list(s["values"]))
+        for q in ("ratio_t_c", "lateral_strain_80", "sigma_c_MPa", "sigma_t_MPa", "disks"):
+            if q in s and q in base:
+                s[q] = {k: [base[q][k][0]] + list(v) for k, v in s[q].items()
+                        if k in base[q]}
+    if s["values"][0] != 1:
+        return None
+    r, sc, stt, lat = (_m(s, "ratio_t_c"), _m(s, "sigma_c_MPa"), _m(s, "sigma_t_MPa"),
+                       _lat(s))
+    if None in (r[0], r[-1], sc[0], sc[-1], stt[0], stt[-1], lat[0], lat[-1]):
+        return None
+    disks = s.get("disks", {}).get("mean")
+    per = "; ".join(
+        f"{'plain' if v == 1 else f'max {v}'}: {r[i]:.3f} ± {_se(s, 'ratio_t_c', i):.3f}"
+        + (f" ({disks[i]:.0f} disks)" if disks and disks[i] else "")
+        for i, v in enumerate(s["values"]))
+    return {"study": s, "ratio": r, "fc": sc[-1] / sc[0], "ft": stt[-1] / stt[0],
+            "fl": lat[-1] / lat[0], "per": per, "kind": kind,
+            "ratio_se": _se(s, "ratio_t_c", len(r) - 1)}
+
+
 def evaluate(par, ldb=None):
     """List of findings: dicts with number, claim, got (text), verdict, rule."""
     st = par.get("studies", {})
@@ -181,6 +219,18 @@ def evaluate(par, ldb=None):
                   "got": f"lateral strain {_pct(dl)}; ratio {_fmt_series(s, 'ratio_t_c', '.3f')}",
                   "ok": ok, "rule": "lateral strain rises; ratio falls to [0.08, 0.17] at the "
                   "largest cluster size"})
+    # 6g clusters as the reference built them
+    g = _grains(par, "cluster_grains", "cluster")
+    if g:
+        ok = g["fl"] > 1.0 and g["ratio"][-1] < g["ratio"][0] and 0.08 <= g["ratio"][-1] <= 0.17
+        f.append({"n": "6g", "claim": "Finding 6 with the clusters built as the reference built "
+                  "them (a cap on the disks per cluster, smaller disks: the mean group diameter "
+                  "of the plain disks)",
+                  "got": f"sigma_t/sigma_c ± standard error {g['per']}; largest clusters vs "
+                  f"plain disks: lateral strain x {g['fl']:.2f}, sigma_c x {g['fc']:.2f}, "
+                  f"sigma_t x {g['ft']:.2f}",
+                  "ok": ok, "rule": "as 6: lateral strain rises; ratio falls to [0.08, 0.17] at "
+                  "the largest clusters"})
     # 7 rotations fixed
     s = study("rotation_fixed")
     if s:
@@ -230,6 +280,20 @@ def evaluate(par, ldb=None):
                   "got": got, "ok": ok,
                   "rule": "ratio <= 0.10 at the largest clumps; sigma_c rises more than sigma_t; "
                   "lateral strain rises (the factors are reported against 10, 20 and 2-3)"})
+    # 8g clumps as the reference built them: the headline ratio with its standard error
+    g = _grains(par, "clump_grains", "clump")
+    if g:
+        ok = g["ratio"][-1] <= 0.10 and g["fc"] > g["ft"] and g["fl"] > 1.0
+        f.append({"n": "8g", "claim": "Finding 8 with the clumps built as the reference built "
+                  "them (a cap on the disks per clump, smaller disks: the mean group diameter "
+                  "of the plain disks): sigma_t/sigma_c about 0.07, sigma_c > 20-fold, "
+                  "sigma_t 2-3-fold, dilation about tenfold",
+                  "got": f"sigma_t/sigma_c ± standard error {g['per']}; largest clumps vs plain "
+                  f"disks: sigma_c x {g['fc']:.2f}, sigma_t x {g['ft']:.2f}, lateral strain x "
+                  f"{g['fl']:.2f}",
+                  "ok": ok, "rule": "as 8: ratio <= 0.10 at the largest clumps; sigma_c rises "
+                  "more than sigma_t; lateral strain rises (the factors reported against 20, "
+                  "2-3 and 10)"})
     # 8b the same comparison at the calibrated clumped micro-parameters: the ldb-clumped
     # ensemble against its own specimens' plain-disk twins (ldb_clumped_plain: no clumps)
     p = study("ldb_clumped_plain")

@@ -145,6 +145,37 @@ def read_log(path):
     return out
 
 
+TIMING_SECTIONS = ("Pair", "Bond", "Kspace", "Neigh", "Comm", "Output", "Modify", "Other")
+
+
+def timing_breakdown(path):
+    """LAMMPS's "MPI task timing breakdown" summed over every run of a log: {'loop_s': the
+    summed "Loop time" values, 'sections_s': {section: summed average seconds}, 'share':
+    {section: fraction of the summed sections}}. A deck that runs in chunks prints one table a
+    chunk; the sums are the whole test's. Raises ToolError when the log has no table."""
+    _require_file(path, "log file")
+    loop, secs = 0.0, {}
+    with open(path, errors="replace") as f:
+        for line in f:
+            if line.startswith("Loop time of "):
+                loop += float(line.split()[3])
+                continue
+            words = [w.strip() for w in line.split("|")]
+            if len(words) == 6 and words[0] in TIMING_SECTIONS:
+                # min | avg | max | %varavg | %total; "Other" has only the avg
+                try:
+                    avg = float(words[2])
+                except ValueError:
+                    continue
+                secs[words[0]] = secs.get(words[0], 0.0) + avg
+    total = sum(secs.values())
+    if not secs or total <= 0.0:
+        raise ToolError(f"log file '{path}' has no timing breakdown (a run cut short, or "
+                        "timer off)")
+    return {"loop_s": loop, "sections_s": secs,
+            "share": {k: v / total for k, v in secs.items()}}
+
+
 def thermo_with(runs, column):
     """Concatenate the runs of a log that have `column` (e.g. 'v_F'), in order."""
     sel = [r for r in runs if column in r]

@@ -1,5 +1,5 @@
 /* ROCKDEM: LAMMPS-free kernels for quasi-static dynamics (doc/physics.md section 6):
-   local (non-viscous) damping and the critical time step of one body. */
+   local (non-viscous) damping, the critical time step of one body, the planar rigid-body step. */
 
 #ifndef ROCKDEM_PHYSICS_DYNAMICS_H
 #define ROCKDEM_PHYSICS_DYNAMICS_H
@@ -26,6 +26,37 @@ inline double local_damping(double f, double v, double alpha)
 inline double local_damping_dissipation(double f, double vsign, double alpha, double v, double dt)
 {
   return -(local_damping(f, vsign, alpha) - f) * v * dt;
+}
+
+// Planar rigid body (a clump of coplanar disks turning about z only). Its z axis is a principal
+// axis, so with L = (0, 0, Lz) the angular velocity is (0, 0, Lz / Izz) with
+// 1 / Izz = sum_k e_k,z^2 / I_k over the principal axes e_k (space frame) and moments I_k; a zero
+// moment (a disk's point-like axis) contributes nothing, as in LAMMPS's angmom_to_omega.
+inline double planar_inverse_izz(const double *ex, const double *ey, const double *ez,
+                                 const double *idiag)
+{
+  double s = 0.0;
+  if (idiag[0] != 0.0) s += ex[2] * ex[2] / idiag[0];
+  if (idiag[1] != 0.0) s += ey[2] * ey[2] / idiag[1];
+  if (idiag[2] != 0.0) s += ez[2] * ez[2] / idiag[2];
+  return s;
+}
+
+// Turn the orientation quaternion q = (w, x, y, z) (body to space) by theta about the space z
+// axis: q <- (cos theta/2, 0, 0, sin theta/2) q, renormalised. With no torque during the drift
+// and Izz constant, this is the exact free rotation over the step (no iteration needed).
+inline void planar_rotate_quat(double *q, double theta)
+{
+  const double c = std::cos(0.5 * theta), s = std::sin(0.5 * theta);
+  const double w = c * q[0] - s * q[3];
+  const double x = c * q[1] - s * q[2];
+  const double y = c * q[2] + s * q[1];
+  const double z = c * q[3] + s * q[0];
+  const double n = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
+  q[0] = w * n;
+  q[1] = x * n;
+  q[2] = y * n;
+  q[3] = z * n;
 }
 
 // critical time step of one body: min(sqrt(m / kt), sqrt(I / kr)); infinite when free
