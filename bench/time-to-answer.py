@@ -9,6 +9,10 @@ apart), then the UCS and the Brazilian under each lever:
   default    the decks' constant default speeds
   planar     the default speeds, the clump bodies integrated about z only
              (-var rigid_integrate planar: fix rock/rigid's integrate planar)
+  stop       the default, the compression tests stopped at the drop below frac x peak
+             (-var postfac 1: not run on to twice the strain at the peak; the answers are
+             those of the default to the bit)
+  planar-stop  both
   quasistatic-N  the slow speed as the base, up to N x it while fix rock/quasistatic finds
              the specimen in equilibrium (-var loading quasistatic -var qs_max N)
 Each lever's error: the largest relative shift of the ensemble means of sigma_c, E and
@@ -39,7 +43,9 @@ QUANTITIES = ("sigma_c_MPa", "E_GPa", "sigma_t_MPa")
 def levers(default_speed, braz_speed, slow, qs_maxes, qs_ratio):
     out = [("reference", default_speed / slow, braz_speed / slow, None),
            ("default", default_speed, braz_speed, None),
-           ("planar", default_speed, braz_speed, {"rigid_integrate": "planar"})]
+           ("planar", default_speed, braz_speed, {"rigid_integrate": "planar"}),
+           ("stop", default_speed, braz_speed, {"postfac": 1.0}),
+           ("planar-stop", default_speed, braz_speed, {"rigid_integrate": "planar", "postfac": 1.0})]
     for m in qs_maxes:
         out.append((f"quasistatic-{m:g}", default_speed / slow, braz_speed / slow,
                     {"loading": "quasistatic", "qs_max": m, "qs_ratio": qs_ratio}))

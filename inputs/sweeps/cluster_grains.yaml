@@ -5,14 +5,14 @@
 study: cluster_grains
 base: ldb-parametric
 parameter: max disks per cluster (mean group diameter held at the plain disks')
-values: [2, 4]
+values: [2, 4, 8]
 vars:
-  p_rmin: {2: 0.4037e-3, 4: 0.3131e-3}
+  p_rmin: {2: 0.4037e-3, 4: 0.3131e-3, 8: 0.2663e-3}
 genesis_vars:
   clumps: cluster
   p_clump_rad: 3.0e-3
   cluster_factor: 10.0
-  clump_max: {2: 2, 4: 4}
+  clump_max: {2: 2, 4: 4, 8: 8}
 test_vars: {clumped_spec: "no"}
 tests: [ucs, brazilian]
 seeds: 10

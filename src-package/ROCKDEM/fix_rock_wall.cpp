@@ -434,7 +434,8 @@ void FixRockWall::compute_contacts(bool apply, RockForceVisitor *vis)
     double *fsl = slot_fs[i];
     if (apply) ncontact_atom[i] = nt;
     if (nt == 0) {
-      if (apply)
+      // slots fill from the first: an empty first slot means all are (most disks, every step)
+      if (apply && feat[0] >= 0.0)
         for (int k = 0; k < MAXC; k++) feat[k] = -1.0, fsl[k] = 0.0;
       continue;
     }

@@ -392,3 +392,23 @@ def test_brazilian_bad_switches_are_clear_errors(specimen, tmp_path):
                                               "out": tmp_path}, tmp_path, quiet=True)
     with pytest.raises(runner.RunError, match="must be 'flat' or 'curved'"):
         runner.run_specimen_tests("sulfaset-clumped", 1, W, H, tmp_path, jaws="round")
+
+
+def test_compression_postfac_stops_at_the_drop_with_the_same_answer(specimen, tests_done,
+                                                                     tmp_path):
+    """-var postfac 1: the UCS stops at the drop below frac x peak without running on to twice
+    the strain at the peak; up to there it is the same run, so the peak is the same to the
+    bit, in fewer steps."""
+    out, g = specimen
+    d = tmp_path / "ucs"
+    d.mkdir()
+    (d / "clumps.rigid").write_bytes((out / "clumps.rigid").read_bytes())
+    r = runner.compression("sulfaset-clumped", out / "specimen.restart", 0.0, 0.4, d, quiet=True,
+                           deck_vars={"postfac": 1.0})
+    ref = tests_done["ucs"][1]
+    for k in ("peak_stress_MPa", "strain_at_peak", "peak_step"):
+        assert r[k] == ref[k], k
+    assert r["steps"] < ref["steps"]
+    with pytest.raises(runner.RunError, match=re.escape("postfac = 0.5 must be >= 1")):
+        runner.compression("sulfaset-clumped", out / "specimen.restart", 0.0, 0.4,
+                           tmp_path / "bad", quiet=True, deck_vars={"postfac": 0.5})

@@ -240,3 +240,13 @@ TEST(PlanarRigid, InverseIzzOfAPlanarBodyInAnyPrincipalFrame)
   const double idiag_zero[3] = {0.0, ip[1], izz};
   EXPECT_NEAR(planar_inverse_izz(a, b, z, idiag_zero), 1.0 / izz, 1e-12 / izz);
 }
+
+TEST(PlanarRigid, HalfTurnSeriesEqualsCosAndSin)
+{
+  for (double h : {0.0, 1e-12, -3e-9, 2.5e-6, -7e-5, 4e-4, -9.99e-4, 1e-3, 0.3, -2.0}) {
+    double c, s;
+    planar_half_turn(h, c, s);
+    EXPECT_NEAR(c, std::cos(h), 2.3e-16) << h;    // within two units of the last place
+    EXPECT_NEAR(s, std::sin(h), 2.3e-16 * std::fabs(h)) << h;
+  }
+}

@@ -45,9 +45,24 @@ inline double planar_inverse_izz(const double *ex, const double *ey, const doubl
 // Turn the orientation quaternion q = (w, x, y, z) (body to space) by theta about the space z
 // axis: q <- (cos theta/2, 0, 0, sin theta/2) q, renormalised. With no torque during the drift
 // and Izz constant, this is the exact free rotation over the step (no iteration needed).
+inline void planar_half_turn(double h, double &c, double &s)
+{
+  // a clump turns 1e-8..1e-4 rad a step: below 1e-3 the series' next terms (h^6/720, h^7/5040)
+  // lie under the rounding of 1, so they equal cos and sin, without the libm call
+  if (std::fabs(h) < 1e-3) {
+    const double h2 = h * h;
+    c = 1.0 - h2 * (0.5 - h2 / 24.0);
+    s = h * (1.0 - h2 * (1.0 / 6.0 - h2 / 120.0));
+  } else {
+    c = std::cos(h);
+    s = std::sin(h);
+  }
+}
+
 inline void planar_rotate_quat(double *q, double theta)
 {
-  const double c = std::cos(0.5 * theta), s = std::sin(0.5 * theta);
+  double c, s;
+  planar_half_turn(0.5 * theta, c, s);
   const double w = c * q[0] - s * q[3];
   const double x = c * q[1] - s * q[2];
   const double y = c * q[2] + s * q[1];
