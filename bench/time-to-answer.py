@@ -4,17 +4,16 @@ answers sigma_c, E (UCS) and sigma_t (Brazilian) of parameter-set ensembles. Wri
 bench/results/time-to-answer.json and time-to-answer.png (a Pareto plot).
 
 For each set and seed one specimen (genesis, shared by every lever: its CPU is counted once,
-apart), then the UCS and the Brazilian under each lever:
+apart), then the UCS and the Brazilian under each lever (--levers):
   reference  constant speed, --slow x slower than the decks' default (the slow reference)
   default    the decks' constant default speeds
-  planar     the default speeds, the clump bodies integrated about z only
-             (-var rigid_integrate planar: fix rock/rigid's integrate planar)
-  stop       the default, the compression tests stopped at the drop below frac x peak
-             (-var postfac 1: not run on to twice the strain at the peak; the answers are
-             those of the default to the bit)
-  planar-stop  both
-  quasistatic-N  the slow speed as the base, up to N x it while fix rock/quasistatic finds
-             the specimen in equilibrium (-var loading quasistatic -var qs_max N)
+  and parts joined by '+' on the default:
+  planar     the clump bodies integrated about z only (-var rigid_integrate planar: fix
+             rock/rigid's integrate planar)
+  stop       the compression tests stopped at the drop below frac x peak (-var postfac 1: not
+             run on to twice the strain at the peak; the answers are the default's to the bit)
+  qsN        the slow speed as the base, up to N x it while fix rock/quasistatic finds the
+             specimen in equilibrium (-var loading quasistatic -var qs_max N)
 Each lever's error: the largest relative shift of the ensemble means of sigma_c, E and
 sigma_t from the reference's. Seed 1 also runs a 2 MPa biaxial test per lever; the UCS logs of
 every seed and that biaxial give each lever's Modify share of the loop (LAMMPS's timing
@@ -40,16 +39,34 @@ ROOT = Path(__file__).resolve().parents[1]
 QUANTITIES = ("sigma_c_MPa", "E_GPa", "sigma_t_MPa")
 
 
-def levers(default_speed, braz_speed, slow, qs_maxes, qs_ratio):
-    out = [("reference", default_speed / slow, braz_speed / slow, None),
-           ("default", default_speed, braz_speed, None),
-           ("planar", default_speed, braz_speed, {"rigid_integrate": "planar"}),
-           ("stop", default_speed, braz_speed, {"postfac": 1.0}),
-           ("planar-stop", default_speed, braz_speed, {"rigid_integrate": "planar", "postfac": 1.0})]
-    for m in qs_maxes:
-        out.append((f"quasistatic-{m:g}", default_speed / slow, braz_speed / slow,
-                    {"loading": "quasistatic", "qs_max": m, "qs_ratio": qs_ratio}))
-    return out
+def parse_lever(name, default_speed, braz_speed, slow, qs_ratio):
+    """A lever from its name: 'reference', 'default', or '+'-joined parts: 'planar' (clump
+    bodies about z), 'stop' (compression stopped at the drop), 'qsN' (fix rock/quasistatic
+    from the slow speed up to N x it; 'quasistatic-N' is the same). Returns (name, speed,
+    Brazilian speed, -var settings or None); ValueError for an unknown part."""
+    if name == "reference":
+        return (name, default_speed / slow, braz_speed / slow, None)
+    if name == "default":
+        return (name, default_speed, braz_speed, None)
+    speed, bspeed, v = default_speed, braz_speed, {}
+    for part in name.split("+"):
+        if part == "planar":
+            v["rigid_integrate"] = "planar"
+        elif part == "stop":
+            v["postfac"] = 1.0
+        elif part.startswith("qs") or part.startswith("quasistatic-"):
+            try:
+                m = float(part[2:] if part.startswith("qs") else part[len("quasistatic-"):])
+            except ValueError:
+                raise ValueError(f"lever part {part!r}: qsN needs a number N") from None
+            speed, bspeed = default_speed / slow, braz_speed / slow
+            v.update({"loading": "quasistatic", "qs_max": m, "qs_ratio": qs_ratio})
+        else:
+            raise ValueError(f"unknown lever part {part!r} (valid: planar, stop, qsN)")
+    return (name, speed, bspeed, v)
+
+
+DEFAULT_LEVERS = "default,planar,stop,planar+stop,qs8,qs8+stop,planar+qs8+stop"
 
 
 def one_seed(pset, seed, width, height, root, lever_list):
@@ -147,11 +164,11 @@ def main():
     ap.add_argument("--braz-speed", type=float, default=0.05,
                     help="the decks' default Brazilian speed")
     ap.add_argument("--slow", type=float, default=4.0, help="the reference: this x slower")
-    ap.add_argument("--qs-max", default="8", help="comma-separated largest factors to try")
     ap.add_argument("--qs-ratio", type=float, default=1e-3)
     ap.add_argument("--jobs", type=int, default=2, help="seeds side by side")
-    ap.add_argument("--levers", default="",
-                    help="comma-separated levers to run (default all; reference is always run)")
+    ap.add_argument("--levers", default=DEFAULT_LEVERS,
+                    help="comma-separated levers besides the reference (always run): default, "
+                         "or parts joined by '+': planar, stop, qsN (default: %(default)s)")
     ap.add_argument("--new", default="", help="the lever reported as new (see above)")
     ap.add_argument("--workdir", default="results/time-to-answer")
     ap.add_argument("--json", default=str(ROOT / "bench" / "results" / "time-to-answer.json"))
@@ -159,15 +176,12 @@ def main():
     if a.seeds < 2 or a.slow < 4 or a.width <= 0 or a.height <= 0:
         ap.error("need --seeds >= 2, --slow >= 4 (the reference is at least 4 x slower), "
                  "a positive --width and --height")
-    lever_list = levers(a.speed, a.braz_speed, a.slow,
-                        [float(x) for x in a.qs_max.split(",")], a.qs_ratio)
-    if a.levers:
-        want = {"reference"} | set(a.levers.split(","))
-        unknown = want - {n for n, *_ in lever_list}
-        if unknown:
-            ap.error(f"unknown lever(s) {', '.join(sorted(unknown))} (valid: "
-                     f"{', '.join(n for n, *_ in lever_list)})")
-        lever_list = [lv for lv in lever_list if lv[0] in want]
+    try:
+        lever_list = [parse_lever(n, a.speed, a.braz_speed, a.slow, a.qs_ratio)
+                      for n in ["reference"] + [x for x in a.levers.split(",")
+                                                if x and x != "reference"]]
+    except ValueError as e:
+        ap.error(str(e))
     if a.new and a.new not in {n for n, *_ in lever_list}:
         ap.error(f"--new {a.new} is not among the levers run")
     root = Path(a.workdir)
