@@ -6,7 +6,7 @@
 # Rmin = 0.55 mm x 1.448 / D(cap).
 study: clump_grains
 base: ldb-parametric
-parameter: max disks per clump (mean group diameter held at the plain disks')
+parameter: max disks per clump (group diameter held)
 values: [1, 2, 4, 8]
 vars:
   p_rmin: {1: 0.55e-3, 2: 0.4037e-3, 4: 0.3131e-3, 8: 0.2663e-3}

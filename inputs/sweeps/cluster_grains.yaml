@@ -4,7 +4,7 @@
 # of clump_grains; its cap-1 point is the plain twin of both studies).
 study: cluster_grains
 base: ldb-parametric
-parameter: max disks per cluster (mean group diameter held at the plain disks')
+parameter: max disks per cluster (group diameter held)
 values: [2, 4, 8]
 vars:
   p_rmin: {2: 0.4037e-3, 4: 0.3131e-3, 8: 0.2663e-3}
