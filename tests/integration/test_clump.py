@@ -117,7 +117,7 @@ dump_modify a format float %.17g
 def test_multi_disk_clump_inertia_is_disc_parallel_axis(lmp, tmp_path):
     data = tmp_path / "pack.data"
     lx, ly = packing_data(data, 10, 8, seed=1)
-    deck = packing_deck(data, STAMP + " infile clumps.txt", f"""
+    deck = packing_deck(data, STAMP + " infile clumps.txt", """
 fix r clumped rigid/small molecule infile clumps.txt
 group free subtract all clumped
 fix n free nve/sphere disc

@@ -192,7 +192,7 @@ def damped_plate(split):
     runs = {"none": "run 6000\n",
             "two runs": "run 3000\nrun 3000\n",
             "restart": "run 3000\nwrite_restart mid.restart\n"}[split]
-    return header(boundary="f f p") + lat + f"""
+    return header(boundary="f f p") + lat + """
 mass 1 1.0
 pair_style rock/contact
 pair_coeff * * 1.4e9 2.5 0.5

@@ -1,12 +1,8 @@
 """fix rock/loadratio: the axial stress of an elastic bonded beam follows the vertical load
 at sigma_xx = R Fv / (h t), R = 3, with stepped loading gated by the force errors."""
-import math
 
 import numpy as np
-import pytest
 
-from rockdem_tools.decks import bond_all, header
-from rockdem_tools.wall_decks import A, EC, NX, NY, R
 from rockdem_tools.wall_decks import loadratio_beam_deck as beam_deck
 
 

@@ -1,7 +1,6 @@
 """fix rock/peak: the first largest sample on the multiples of N with its companions, the same
 as numpy's argmax over the rows fix ave/time writes; the event (until) freezes it and keeps the
 largest value since; restart, 1 and 2 ranks, newton on and off; bad input is a clear error."""
-import math
 
 import numpy as np
 import pytest

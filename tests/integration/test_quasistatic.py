@@ -72,7 +72,7 @@ def test_restart_continues_the_factor(lmp, tmp_path):
     full = lmp(deck(steps=3000), subdir="full").thermo()
     first = lmp(deck(steps=1500, extra_end="write_restart qs.restart\n"), subdir="two")
     assert (first.dir / "qs.restart").is_file()
-    cont = lmp(f"""
+    cont = lmp("""
 atom_modify map array
 read_restart qs.restart
 comm_modify vel yes

@@ -31,7 +31,7 @@ velocity all set {v0} 0 0 units box
         d += f"fix rb all rock/rigid damping {alpha} molecule\n"
     else:   # per pebble, before the rigid sums (what upstream would do)
         d += f"fix damp all rock/damping {alpha}\nfix rb all rigid/small molecule\n"
-    d += f"""
+    d += """
 fix 2d all enforce2d
 compute vb all reduce ave vx
 timestep 1e-5
@@ -138,7 +138,7 @@ def spin_deck(integrate, newton="on", steps=STEPS_SPIN, restart_in=None, restart
     if restart_in:
         d = header(newton=newton) + f"read_restart {restart_in}\n"
     else:
-        d = header(newton=newton) + f"""
+        d = header(newton=newton) + """
 region box block -0.05 0.05 -0.05 0.05 -0.5 0.5
 create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
 """

@@ -8,7 +8,6 @@ import importlib.util
 import re
 from pathlib import Path
 
-import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 _spec = importlib.util.spec_from_file_location("stability", ROOT / "bench" / "stability.py")

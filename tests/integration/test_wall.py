@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from rockdem_tools.decks import bond_all, header, hex_lattice
-from rockdem_tools.wall_decks import (A, EC, NXS, NYS, R, confined_dynamics, confined_specimen,
+from rockdem_tools.decks import header
+from rockdem_tools.wall_decks import (EC, R, confined_dynamics, confined_specimen,
                                       disks_between_platens)
 
 
