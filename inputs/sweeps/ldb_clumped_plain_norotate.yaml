@@ -8,7 +8,7 @@ vars: {p_clump_rad: "0.0"}
 test_vars: {norotate: "{v}"}
 tests: [ucs]
 seeds: 5
-width_mm: 15
-height_mm: 30
-speed_m_s: 0.025
-braz_speed_m_s: 0.025
+width_mm: 30
+height_mm: 60
+speed_m_s: 0.2
+braz_speed_m_s: 0.05
