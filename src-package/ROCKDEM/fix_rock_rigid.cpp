@@ -163,6 +163,17 @@ void FixRockRigid::damp_bodies()
    is rigid/small's own
 ------------------------------------------------------------------------- */
 
+// half-step kick of L_z and the angular velocity it gives (about z only)
+void FixRockRigid::planar_kick(Body *b)
+{
+  b->angmom[2] += dtf * b->torque[2];
+  b->omega[0] = b->omega[1] = 0.0;
+  b->omega[2] =
+      b->angmom[2] * ROCKDEM::planar_inverse_izz(b->ex_space, b->ey_space, b->ez_space, b->inertia);
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixRockRigid::initial_integrate(int vflag)
 {
   if (!planar) {
@@ -176,10 +187,7 @@ void FixRockRigid::initial_integrate(int vflag)
       b->vcm[d] += dtfm * b->fcm[d];
       b->xcm[d] += dtv * b->vcm[d];
     }
-    b->angmom[2] += dtf * b->torque[2];
-    b->omega[0] = b->omega[1] = 0.0;
-    b->omega[2] = b->angmom[2] *
-        ROCKDEM::planar_inverse_izz(b->ex_space, b->ey_space, b->ez_space, b->inertia);
+    planar_kick(b);
     ROCKDEM::planar_rotate_quat(b->quat, dtv * b->omega[2]);
     MathExtra::q_to_exyz(b->quat, b->ex_space, b->ey_space, b->ez_space);
   }
@@ -203,10 +211,7 @@ void FixRockRigid::final_integrate()
     Body *b = &body[ibody];
     const double dtfm = dtf / b->mass;
     for (int d = 0; d < 3; d++) b->vcm[d] += dtfm * b->fcm[d];
-    b->angmom[2] += dtf * b->torque[2];
-    b->omega[0] = b->omega[1] = 0.0;
-    b->omega[2] = b->angmom[2] *
-        ROCKDEM::planar_inverse_izz(b->ex_space, b->ey_space, b->ez_space, b->inertia);
+    planar_kick(b);
   }
   commflag = RigidConst::FINAL;
   comm->forward_comm(this, 10);

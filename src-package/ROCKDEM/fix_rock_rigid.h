@@ -32,6 +32,7 @@ class FixRockRigid : public FixRigidSmall {
   int group2bit;
   bool planar;    // integrate planar: turn about z only (no quaternion iteration)
   void damp_bodies();
+  void planar_kick(Body *);
 };
 
 }    // namespace LAMMPS_NS

@@ -42,9 +42,7 @@ inline double planar_inverse_izz(const double *ex, const double *ey, const doubl
   return s;
 }
 
-// Turn the orientation quaternion q = (w, x, y, z) (body to space) by theta about the space z
-// axis: q <- (cos theta/2, 0, 0, sin theta/2) q, renormalised. With no torque during the drift
-// and Izz constant, this is the exact free rotation over the step (no iteration needed).
+// cos and sin of a half-turn h
 inline void planar_half_turn(double h, double &c, double &s)
 {
   // a clump turns 1e-8..1e-4 rad a step: below 1e-3 the series' next terms (h^6/720, h^7/5040)
@@ -59,6 +57,9 @@ inline void planar_half_turn(double h, double &c, double &s)
   }
 }
 
+// Turn the orientation quaternion q = (w, x, y, z) (body to space) by theta about the space z
+// axis: q <- (cos theta/2, 0, 0, sin theta/2) q, renormalised. With no torque during the drift
+// and Izz constant, this is the exact free rotation over the step (no iteration needed).
 inline void planar_rotate_quat(double *q, double theta)
 {
   double c, s;
