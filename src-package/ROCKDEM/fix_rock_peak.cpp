@@ -3,14 +3,18 @@
    multiples of N, as fix print and fix ave/time write their rows) it evaluates equal-style
    variables and keeps the largest value of the first with the others at the same sample
    (physics/peak.h); with `until v_EVENT` the peak ends at the first sample, not itself a new
-   peak, where EVENT is nonzero, and the largest value since is kept. The decks take their peak and stop rule from it, so they see the rows of
-   their time series, not only the ends of their run chunks. The state is in restart files.
+   peak, where EVENT is nonzero, and the largest value since is kept. With `snapshot K FILE
+   COLUMNS` it writes the specimen (write_dump custom, sorted by ID) on the first multiple of K
+   after each new peak: the crack map at the peak without stopping the run. The decks take their
+   peak, stop rule and peak dump from it, so they see the rows of their time series in one run.
+   The state is in restart files.
 ------------------------------------------------------------------------- */
 
 #include "fix_rock_peak.h"
 
 #include "comm.h"
 #include "error.h"
+#include "group.h"
 #include "input.h"
 #include "modify.h"
 #include "update.h"
@@ -24,13 +28,17 @@ using namespace FixConst;
 
 /* ----------------------------------------------------------------------
    fix ID group rock/peak N v_peaked [v_companion ...] [start S] [until v_EVENT]
+       [snapshot K FILE "COLUMNS"]
 ------------------------------------------------------------------------- */
 
 FixRockPeak::FixRockPeak(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg), start(0), peak(0)
 {
   if (narg < 5)
     utils::missing_cmd_args(
-        FLERR, "fix rock/peak (N v_peaked [v_companion ...] [start S] [until v_EVENT])", error);
+        FLERR,
+        "fix rock/peak (N v_peaked [v_companion ...] [start S] [until v_EVENT] [snapshot K FILE "
+        "COLUMNS])",
+        error);
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
   if (nevery <= 0)
     error->all(FLERR, "Fix rock/peak: N = {} must be > 0 (steps between samples)", nevery);
@@ -49,13 +57,28 @@ FixRockPeak::FixRockPeak(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
                    arg[iarg + 1]);
       until = arg[iarg + 1] + 2;
       iarg += 2;
+    } else if (strcmp(arg[iarg], "snapshot") == 0) {
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix rock/peak snapshot", error);
+      snap_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (snap_every <= 0 || snap_every % nevery != 0)
+        error->all(FLERR,
+                   "Fix rock/peak: snapshot K = {} must be a positive multiple of N = {} (a "
+                   "snapshot follows a sample)",
+                   snap_every, nevery);
+      snap_file = arg[iarg + 2];
+      snap_columns = arg[iarg + 3];
+      if (snap_columns.find_first_not_of(" \t") == std::string::npos)
+        error->all(FLERR,
+                   "Fix rock/peak: snapshot needs its columns (a quoted list for "
+                   "write_dump custom)");
+      iarg += 4;
     } else if (strncmp(arg[iarg], "v_", 2) == 0 && arg[iarg][2] != '\0') {
       names.emplace_back(arg[iarg] + 2);
       iarg++;
     } else {
       error->all(FLERR,
                  "Fix rock/peak: argument '{}' is neither v_NAME (an equal-style variable) "
-                 "nor the keyword start",
+                 "nor a keyword (start, until, snapshot)",
                  arg[iarg]);
     }
   }
@@ -112,6 +135,21 @@ void FixRockPeak::setup(int)
 void FixRockPeak::end_of_step()
 {
   sample();
+  if (snap_every > 0 && update->ntimestep % snap_every == 0) snapshot();
+}
+
+/* ----------------------------------------------------------------------
+   the specimen after a new peak, with LAMMPS's own write_dump (the file is replaced)
+------------------------------------------------------------------------- */
+
+void FixRockPeak::snapshot()
+{
+  if (update->ntimestep < start || peak.step() <= snap_peak) return;
+  snap_peak = peak.step();
+  modify->clearstep_compute();
+  input->one(fmt::format("write_dump {} custom {} {} modify sort id", group->names[igroup],
+                         snap_file, snap_columns));
+  modify->addstep_compute(update->ntimestep + nevery);
 }
 
 void FixRockPeak::sample()
@@ -154,6 +192,7 @@ void FixRockPeak::write_restart(FILE *fp)
   // the count first: LAMMPS passes restart() the payload without its size
   auto s = peak.pack();
   s.insert(s.begin(), static_cast<double>(s.size()));
+  s.push_back(static_cast<double>(snap_peak));
   int size = static_cast<int>(s.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(s.data(), sizeof(double), s.size(), fp);
@@ -168,4 +207,5 @@ void FixRockPeak::restart(char *buf)
                "Fix rock/peak {}: the restart holds a peak with {} companion values, this fix "
                "has {} (the same variables are needed to resume)",
                id, n - ROCKDEM::RunningPeak::state_size(0), peak.ncompanions());
+  snap_peak = static_cast<bigint>(s[1 + n]);
 }

@@ -33,12 +33,17 @@ class FixRockPeak : public Fix {
 
  private:
   void sample();
+  void snapshot();
 
   std::vector<std::string> names;    // the equal-style variables, first the peaked one
   std::vector<int> ivars;
   std::string until;    // the event that ends the peak (empty: none)
   int iuntil = -1;
   std::vector<double> values;
+  // snapshot K FILE COLUMNS: the specimen on the first multiple of K after a new peak
+  int snap_every = 0;
+  std::string snap_file, snap_columns;
+  bigint snap_peak = -1;    // the peak step of the last snapshot written
   bigint start;
   ROCKDEM::RunningPeak peak;
 };

@@ -21,6 +21,7 @@ platen among damped clumps: LAMMPS allows only one rigid fix with a granular pai
 #include "error.h"
 #include "group.h"
 #include "math_extra.h"
+#include "memory.h"
 
 #include "physics/dynamics.h"
 #include "rock_args.h"
@@ -33,6 +34,13 @@ platen among damped clumps: LAMMPS allows only one rigid fix with a granular pai
 #include <vector>
 
 using namespace LAMMPS_NS;
+
+static constexpr double SIGN_UNKNOWN = 2.0;
+
+static inline double sgn(double v)
+{
+  return (v > 0.0) ? 1.0 : ((v < 0.0) ? -1.0 : 0.0);
+}
 
 namespace {
 std::vector<char *> args_tmp;
@@ -124,15 +132,39 @@ FixRockRigid::FixRockRigid(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Fix rock/rigid: damping/group group {} does not exist", group2_tmp);
     group2bit = group->bitmask[ig];
   }
+  // the base constructor grew its own arrays only (no virtual dispatch there)
+  FixRockRigid::grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nlocal; i++) bsign[i][0] = bsign[i][1] = bsign[i][2] = SIGN_UNKNOWN;
+}
+
+FixRockRigid::~FixRockRigid()
+{
+  memory->destroy(bsign);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixRockRigid::setup(int vflag)
 {
-  // the setup sums feed the first half-kick of the run: damp them too
+  // rigid/small sums the body forces here, before the setup of the fixes defined after it
+  // (the walls) has added theirs: the first half-kick would miss the platen forces, a kick to
+  // the specimen at every run start. The first step sums them again from the complete forces.
   FixRigidSmall::setup(vflag);
-  damp_bodies();
+  damp_bodies(true);
+  resum_forces = true;
+}
+
+/* ----------------------------------------------------------------------
+   the body forces of the setup, now with every fix's contribution, damped with the signs of
+   the last real step (the full-step velocity of the setup is not the half-step one it saw)
+------------------------------------------------------------------------- */
+
+void FixRockRigid::setup_forces()
+{
+  resum_forces = false;
+  FixRigidSmall::compute_forces_and_torques();
+  if (domain->dimension == 2) enforce2d();
+  damp_bodies(true);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -140,20 +172,67 @@ void FixRockRigid::setup(int vflag)
 void FixRockRigid::compute_forces_and_torques()
 {
   FixRigidSmall::compute_forces_and_torques();
-  damp_bodies();
+  damp_bodies(false);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixRockRigid::damp_bodies()
+void FixRockRigid::damp_bodies(bool use_stored)
 {
   for (int ibody = 0; ibody < nlocal_body; ibody++) {
     Body *b = &body[ibody];
     const double a = (group2bit && (atom->mask[b->ilocal] & group2bit)) ? alpha2 : alpha;
-    b->fcm[0] = ROCKDEM::local_damping(b->fcm[0], b->vcm[0], a);
-    b->fcm[1] = ROCKDEM::local_damping(b->fcm[1], b->vcm[1], a);
-    b->torque[2] = ROCKDEM::local_damping(b->torque[2], b->omega[2], a);
+    double *s = bsign[b->ilocal];
+    if (!use_stored || s[0] == SIGN_UNKNOWN) {
+      s[0] = sgn(b->vcm[0]);
+      s[1] = sgn(b->vcm[1]);
+      s[2] = sgn(b->omega[2]);
+    }
+    b->fcm[0] = ROCKDEM::local_damping(b->fcm[0], s[0], a);
+    b->fcm[1] = ROCKDEM::local_damping(b->fcm[1], s[1], a);
+    b->torque[2] = ROCKDEM::local_damping(b->torque[2], s[2], a);
   }
+}
+
+/* ----------------------------------------------------------------------
+   the damping signs travel with the body's owning atom (rigid/small's own arrays first)
+------------------------------------------------------------------------- */
+
+void FixRockRigid::grow_arrays(int nmax)
+{
+  FixRigidSmall::grow_arrays(nmax);
+  memory->grow(bsign, nmax, 3, "rock/rigid:bsign");
+}
+
+void FixRockRigid::copy_arrays(int i, int j, int delflag)
+{
+  FixRigidSmall::copy_arrays(i, j, delflag);
+  for (int k = 0; k < 3; k++) bsign[j][k] = bsign[i][k];
+}
+
+void FixRockRigid::set_arrays(int i)
+{
+  FixRigidSmall::set_arrays(i);
+  bsign[i][0] = bsign[i][1] = bsign[i][2] = SIGN_UNKNOWN;
+}
+
+int FixRockRigid::pack_exchange(int i, double *buf)
+{
+  int m = FixRigidSmall::pack_exchange(i, buf);
+  for (int k = 0; k < 3; k++) buf[m++] = bsign[i][k];
+  return m;
+}
+
+int FixRockRigid::unpack_exchange(int nlocal, double *buf)
+{
+  int m = FixRigidSmall::unpack_exchange(nlocal, buf);
+  for (int k = 0; k < 3; k++) bsign[nlocal][k] = buf[m++];
+  return m;
+}
+
+double FixRockRigid::memory_usage()
+{
+  return FixRigidSmall::memory_usage() + 3.0 * atom->nmax * sizeof(double);
 }
 
 /* ----------------------------------------------------------------------
@@ -176,6 +255,7 @@ void FixRockRigid::planar_kick(Body *b)
 
 void FixRockRigid::initial_integrate(int vflag)
 {
+  if (resum_forces) setup_forces();
   if (!planar) {
     FixRigidSmall::initial_integrate(vflag);
     return;

@@ -20,9 +20,16 @@ namespace LAMMPS_NS {
 class FixRockRigid : public FixRigidSmall {
  public:
   FixRockRigid(class LAMMPS *, int, char **);
+  ~FixRockRigid() override;
   void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  double memory_usage() override;
 
  protected:
   void compute_forces_and_torques() override;
@@ -31,7 +38,12 @@ class FixRockRigid : public FixRigidSmall {
   double alpha, alpha2;    // all bodies; those whose owning atom is in group2bit
   int group2bit;
   bool planar;    // integrate planar: turn about z only (no quaternion iteration)
-  void damp_bodies();
+  // on each body's owning atom: the signs of vcm_x, vcm_y, omega_z that the last damped step
+  // used (UNKNOWN before any); setup damps with them, so a second run continues exactly
+  double **bsign = nullptr;
+  bool resum_forces = false;    // the first step of a run sums the body forces again
+  void damp_bodies(bool use_stored);
+  void setup_forces();
   void planar_kick(Body *);
 };
 

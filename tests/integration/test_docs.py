@@ -119,7 +119,7 @@ HANDLED = {
                                             "-var dsig 2e4"),
                 ("--run --L 0.03 --h 0.008", "--run --L 0.03 --h 0.008 --dsig 2e4"),
                 ("tools/rockdem bench beam", "true")]),
-    "tools/rockdem lmp -in examples/labtests/in.ucs -log ucs.log": ("run", []),
+    "tools/rockdem lmp -in examples/labtests/in.ucs": ("run", []),
     "def read_local(path):": ("python", []),
     "variable xmid equal 0.5*(${xl0}+${xr0})": (
         "skip", "a piece of inputs/beam.lmp (its gauges), run by the beam blocks"),
@@ -179,8 +179,8 @@ def test_the_blocks_run(work):
     order = blocks()
     # the outputs Howto's Python reader reads the crack dump local of the UCS example run
     # with a dump series
-    HANDLED["tools/rockdem lmp -in examples/labtests/in.ucs -log ucs.log"] = (
-        "run", [("in.ucs -log ucs.log", "in.ucs -log ucs.log -var dumpevery 5000")])
+    HANDLED["tools/rockdem lmp -in examples/labtests/in.ucs"] = (
+        "run", [("in.ucs", "in.ucs -var dumpevery 5000")])
     for f, n, lang, text in order:
         kind = HANDLED.get(first(text)) if lang != "parsed-literal" else None
         if kind and kind[0] == "deck":

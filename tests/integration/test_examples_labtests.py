@@ -87,6 +87,15 @@ def test_labtest_example_matches_its_reference_log(name, tmp_path, captured):
     for f in ("specimen.restart", "timeseries.txt", "cracks.txt", "final.dump"):
         assert (out / f).is_file() and (out / f).stat().st_size > 0, f
     assert_one_answer(name, got, out / "timeseries.txt")
+    # one log per procedure, and the test's is one thermo run per phase: the specimen-bounds
+    # probe (the Brazilian's twice: before and after the cut), the timestep probe with the
+    # walls, (the isotropic stage), the loading
+    log = out / f"{name}.log"
+    assert (out / "genesis.log").is_file() and log.is_file()
+    from lammps.formats import LogFile
+    nruns = len(LogFile(str(log)).runs)
+    assert nruns == {"ucs": 3, "biaxial": 4, "brazilian": 4}[name], f"{name}: {nruns} runs"
+    assert "RESULT" in log.read_text()
     # quiet: no warning at the decks' defaults
     assert "WARNING" not in res.stdout, [l for l in res.stdout.splitlines() if "WARNING" in l]
     (tmp_path / "log.txt").write_text(res.stdout)

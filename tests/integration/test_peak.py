@@ -110,9 +110,24 @@ def test_restart_with_other_companions_is_an_error(lmp):
     ("10 v_s start -1", "start = -1 must be >= 0"),
     ("10 v_s until s", "until s must be v_NAME"),
     ("10 start 5", "needs at least one v_NAME"),
+    ("10 v_s snapshot 15 p.dump 'id x'", "snapshot K = 15 must be a positive multiple of N = 10"),
+    ("10 v_s snapshot 20 p.dump ' '", "snapshot needs its columns"),
+    ("10 v_s snapshot 20 p.dump", "Illegal fix rock/peak snapshot"),
 ])
 def test_bad_input_is_a_clear_error(lmp, args, text):
     deck = base() + "variable a atom x\nfix pk all rock/peak " + args + "\nrun 10\n"
     r = lmp(deck, check=False)
     assert r.returncode != 0
     assert text in r.error_message(), r.error_message()
+
+
+def test_snapshot_is_the_first_check_after_the_peak(lmp, tmp_path):
+    """snapshot K: the dump file ends as the group on the first multiple of K at or after the
+    peak's sample, written during one run (write_dump custom, sorted by ID)."""
+    deck = base() + "fix pk all rock/peak 10 v_s v_c snapshot 100 peak.dump \"id x y\"\nrun 400\n" + PRINT
+    r = lmp(deck)
+    s, c, step, n, _, _ = expected(400)
+    assert values(r)[2] == step
+    lines = (tmp_path / "run" / "peak.dump").read_text().splitlines()
+    assert lines[0] == "ITEM: TIMESTEP" and int(lines[1]) == -(-int(step) // 100) * 100
+    assert lines[lines.index("ITEM: ATOMS id x y") + 1].split()[0] == "1"

@@ -247,3 +247,46 @@ def test_bad_integrate(lmp):
               .replace("density/disc", "density"), check=False, subdir="dim3")
     assert ("Fix rock/rigid: integrate planar needs a 2d simulation (dimension 2)"
             in res.error_message())
+
+
+def wall_push_deck(chunks):
+    """A 2-disk clump pushed by a rock/wall defined after the rigid fix (as the test decks'
+    platens are), damped as a body; the loading in `chunks` runs of equal length."""
+    d = header() + f"""
+region box block -0.05 0.05 -0.05 0.05 -0.5 0.5
+create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
+create_atoms 1 single 0.0 0.0 0.0
+create_atoms 1 single {2 * R} {0.5 * R} 0.0
+set type 1 diameter {2 * R}
+set type 1 density/disc {RHO}
+set atom * mol 1
+pair_style rock/contact
+pair_coeff * * 1.4e9 2.5 0.5
+neigh_modify exclude molecule/intra all
+comm_modify cutoff {6 * R}
+fix rb all rock/rigid damping 0.7 molecule
+fix w all rock/wall kn 1.4e9 ks 0 mu 0 points {-1.05 * R} 0.01 {-1.05 * R} -0.01 velocity 1.0 0
+fix 2d all enforce2d
+timestep 1e-7
+thermo_style custom step
+thermo 100
+"""
+    d += f"run {2400 // chunks}\n" * chunks
+    d += 'print "STATE $(x[1]:%.17g) $(y[1]:%.17g) $(vx[1]:%.17g) $(vy[2]:%.17g)"\n'
+    return d
+
+
+def test_run_boundaries_do_not_kick_the_bodies(lmp):
+    """A run's setup sums the body forces before the wall fix adds its own; the first step of
+    the next run must still see the wall: the same loading in 1, 4 and 12 runs ends the same to
+    round-off (a run start that dropped the wall force for one step would move the velocity by
+    about a step's impulse per run start, 1e-3 of it here)."""
+    states = []
+    for n in (1, 4, 12):
+        r = lmp(wall_push_deck(n), subdir=f"c{n}")
+        states.append([l for l in r.stdout.splitlines() if l.startswith("STATE ")][-1])
+    vals = [[float(v) for v in st.split()[1:]] for st in states]
+    assert vals[0][2] > 0.1, "the wall never pushed the clump"
+    for v in vals[1:]:
+        for a, b in zip(v, vals[0]):
+            assert a == pytest.approx(b, rel=1e-12, abs=1e-20), states
