@@ -9,12 +9,13 @@ R = 1.0e-3
 RHO = 2650.0
 
 
-def clump_deck(alpha, force, v0, damping_style="body"):
-    d = header() + f"""
+def two_disk_clump(y2=0.0):
+    """Two touching disks of one molecule (one clump), the contact pair style."""
+    return header() + f"""
 region box block -0.05 0.05 -0.05 0.05 -0.5 0.5
 create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
 create_atoms 1 single 0.0 0.0 0.0
-create_atoms 1 single {2 * R} 0.0 0.0
+create_atoms 1 single {2 * R} {y2} 0.0
 set type 1 diameter {2 * R}
 set type 1 density/disc {RHO}
 set atom * mol 1
@@ -22,7 +23,11 @@ pair_style rock/contact
 pair_coeff * * 1.4e9 2.5 0.5
 neigh_modify exclude molecule/intra all
 comm_modify cutoff {6 * R}
-group a id 1
+"""
+
+
+def clump_deck(alpha, force, v0, damping_style="body"):
+    d = two_disk_clump() + f"""group a id 1
 velocity all set {v0} 0 0 units box
 """
     # the force fix comes first: rigid/small sums the member forces at setup in fix order
@@ -252,19 +257,7 @@ def test_bad_integrate(lmp):
 def wall_push_deck(chunks):
     """A 2-disk clump pushed by a rock/wall defined after the rigid fix (as the test decks'
     platens are), damped as a body; the loading in `chunks` runs of equal length."""
-    d = header() + f"""
-region box block -0.05 0.05 -0.05 0.05 -0.5 0.5
-create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
-create_atoms 1 single 0.0 0.0 0.0
-create_atoms 1 single {2 * R} {0.5 * R} 0.0
-set type 1 diameter {2 * R}
-set type 1 density/disc {RHO}
-set atom * mol 1
-pair_style rock/contact
-pair_coeff * * 1.4e9 2.5 0.5
-neigh_modify exclude molecule/intra all
-comm_modify cutoff {6 * R}
-fix rb all rock/rigid damping 0.7 molecule
+    d = two_disk_clump(0.5 * R) + f"""fix rb all rock/rigid damping 0.7 molecule
 fix w all rock/wall kn 1.4e9 ks 0 mu 0 points {-1.05 * R} 0.01 {-1.05 * R} -0.01 velocity 1.0 0
 fix 2d all enforce2d
 timestep 1e-7
