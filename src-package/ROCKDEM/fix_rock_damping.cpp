@@ -19,6 +19,7 @@
 
 #include "physics/dynamics.h"
 #include "rock_args.h"
+#include "rock_peratom.h"
 
 #include <cstring>
 #include <string>
@@ -250,20 +251,14 @@ int FixRockDamping::unpack_exchange(int nlocal, double *buf)
 
 int FixRockDamping::pack_restart(int i, double *buf)
 {
-  buf[0] = 4;    // first value: this fix's count, as other fixes expect
-  for (int k = 0; k < 3; k++) buf[k + 1] = vsign[i][k];
-  return 4;
+  return ROCKDEM_LMP::pack_peratom_restart(buf, vsign[i], 3);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixRockDamping::unpack_restart(int nlocal, int nth)
 {
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  for (int k = 0; k < 3; k++) vsign[nlocal][k] = extra[nlocal][m++];
+  ROCKDEM_LMP::unpack_peratom_restart(atom->extra[nlocal], nth, vsign[nlocal], 3);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -25,6 +25,7 @@ platen among damped clumps: LAMMPS allows only one rigid fix with a granular pai
 
 #include "physics/dynamics.h"
 #include "rock_args.h"
+#include "rock_peratom.h"
 
 #include "RIGID/rigid_const.h"
 
@@ -135,10 +136,13 @@ FixRockRigid::FixRockRigid(LAMMPS *lmp, int narg, char **arg) :
   // the base constructor grew its own arrays only (no virtual dispatch there)
   FixRockRigid::grow_arrays(atom->nmax);
   for (int i = 0; i < atom->nlocal; i++) bsign[i][0] = bsign[i][1] = bsign[i][2] = SIGN_UNKNOWN;
+  restart_peratom = 1;
+  atom->add_callback(Atom::RESTART);
 }
 
 FixRockRigid::~FixRockRigid()
 {
+  atom->delete_callback(id, Atom::RESTART);
   memory->destroy(bsign);
 }
 
@@ -228,6 +232,34 @@ int FixRockRigid::unpack_exchange(int nlocal, double *buf)
   int m = FixRigidSmall::unpack_exchange(nlocal, buf);
   for (int k = 0; k < 3; k++) bsign[nlocal][k] = buf[m++];
   return m;
+}
+
+/* ----------------------------------------------------------------------
+   restart: each member atom carries its body's signs (the body may get another owning atom
+   when it is rebuilt from the restart); unknown where the body is not on this rank
+------------------------------------------------------------------------- */
+
+int FixRockRigid::pack_restart(int i, double *buf)
+{
+  static const double unknown[3] = {SIGN_UNKNOWN, SIGN_UNKNOWN, SIGN_UNKNOWN};
+  const int ib = setupflag ? atom2body[i] : -1;
+  const bool known = ib >= 0 && ib < nlocal_body;
+  return ROCKDEM_LMP::pack_peratom_restart(buf, known ? bsign[body[ib].ilocal] : unknown, 3);
+}
+
+void FixRockRigid::unpack_restart(int nlocal, int nth)
+{
+  ROCKDEM_LMP::unpack_peratom_restart(atom->extra[nlocal], nth, bsign[nlocal], 3);
+}
+
+int FixRockRigid::size_restart(int)
+{
+  return 4;
+}
+
+int FixRockRigid::maxsize_restart()
+{
+  return 4;
 }
 
 double FixRockRigid::memory_usage()
