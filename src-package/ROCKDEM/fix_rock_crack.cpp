@@ -93,6 +93,8 @@ FixRockCrack::FixRockCrack(LAMMPS *lmp, int narg, char **arg) :
               "# mode: 1 = tension, 2 = shear; angle in degrees [0,180) ccw from +x;"
               " size = 2 Rbar; forces and moment at failure (Fn tension positive)\n"
               "# step time mode id1 id2 x y angle size fn fs moment\n");
+    // on disk now: a kill before the first crack must not leave an empty log
+    fflush(fp);
   }
 }
 

@@ -25,7 +25,7 @@ platen among damped clumps: LAMMPS allows only one rigid fix with a granular pai
 
 #include "physics/dynamics.h"
 #include "rock_args.h"
-#include "rock_peratom.h"
+#include "rock_gather.h"
 
 #include "RIGID/rigid_const.h"
 
@@ -136,13 +136,11 @@ FixRockRigid::FixRockRigid(LAMMPS *lmp, int narg, char **arg) :
   // the base constructor grew its own arrays only (no virtual dispatch there)
   FixRockRigid::grow_arrays(atom->nmax);
   for (int i = 0; i < atom->nlocal; i++) bsign[i][0] = bsign[i][1] = bsign[i][2] = SIGN_UNKNOWN;
-  restart_peratom = 1;
-  atom->add_callback(Atom::RESTART);
+  restart_global = 1;
 }
 
 FixRockRigid::~FixRockRigid()
 {
-  atom->delete_callback(id, Atom::RESTART);
   memory->destroy(bsign);
 }
 
@@ -154,8 +152,37 @@ void FixRockRigid::setup(int vflag)
   // (the walls) has added theirs: the first half-kick would miss the platen forces, a kick to
   // the specimen at every run start. The first step sums them again from the complete forces.
   FixRigidSmall::setup(vflag);
+  apply_restart_signs();
   damp_bodies(true);
   resum_forces = true;
+}
+
+/* ----------------------------------------------------------------------
+   fix_modify ID rebuild: the next run setup derives the bodies from their members and the
+   infile again, as a fix made after read_restart does at its first setup. A deck that saves a
+   checkpoint and runs on does this so that it continues exactly as a run resumed from that
+   checkpoint (rigid/small keeps the bodies it derived once otherwise: the same to round-off)
+------------------------------------------------------------------------- */
+
+int FixRockRigid::modify_param(int narg, char **arg)
+{
+  if (strcmp(arg[0], "rebuild") == 0) {
+    rebuild = true;
+    return 1;
+  }
+  return FixRigidSmall::modify_param(narg, arg);
+}
+
+void FixRockRigid::setup_pre_neighbor()
+{
+  if (!rebuild) {
+    FixRigidSmall::setup_pre_neighbor();
+    return;
+  }
+  rebuild = false;
+  setup_bodies_static();
+  if (!inpfile) setup_bodies_dynamic();
+  setupflag = 1;
 }
 
 /* ----------------------------------------------------------------------
@@ -235,31 +262,51 @@ int FixRockRigid::unpack_exchange(int nlocal, double *buf)
 }
 
 /* ----------------------------------------------------------------------
-   restart: each member atom carries its body's signs (the body may get another owning atom
-   when it is rebuilt from the restart); unknown where the body is not on this rank
+   restart: the signs of every body by its molecule ID (a body rebuilt from a restart may get
+   another owning atom, on another rank); the first setup after it gives them to the bodies
 ------------------------------------------------------------------------- */
 
-int FixRockRigid::pack_restart(int i, double *buf)
+void FixRockRigid::write_restart(FILE *fp)
 {
-  static const double unknown[3] = {SIGN_UNKNOWN, SIGN_UNKNOWN, SIGN_UNKNOWN};
-  const int ib = setupflag ? atom2body[i] : -1;
-  const bool known = ib >= 0 && ib < nlocal_body;
-  return ROCKDEM_LMP::pack_peratom_restart(buf, known ? bsign[body[ib].ilocal] : unknown, 3);
+  std::vector<double> mine, all;
+  const tagint *molecule = atom->molecule;
+  for (int ibody = 0; ibody < nlocal_body; ibody++) {
+    const int i = body[ibody].ilocal;
+    mine.push_back(static_cast<double>(molecule[i]));
+    for (int k = 0; k < 3; k++) mine.push_back(bsign[i][k]);
+  }
+  const int n = ROCKDEM_LMP::gather_records(lmp, mine, 4, all);
+  if (comm->me != 0) return;
+  all.resize(4 * static_cast<size_t>(n));
+  all.insert(all.begin(), static_cast<double>(n));    // the count first
+  int size = static_cast<int>(all.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(all.data(), sizeof(double), all.size(), fp);
 }
 
-void FixRockRigid::unpack_restart(int nlocal, int nth)
+void FixRockRigid::restart(char *buf)
 {
-  ROCKDEM_LMP::unpack_peratom_restart(atom->extra[nlocal], nth, bsign[nlocal], 3);
+  const auto *s = reinterpret_cast<double *>(buf);
+  const auto n = static_cast<bigint>(s[0]);
+  restart_signs.clear();
+  for (bigint b = 0; b < n; b++) {
+    const double *r = s + 1 + 4 * b;
+    restart_signs[static_cast<tagint>(r[0])] = {r[1], r[2], r[3]};
+  }
 }
 
-int FixRockRigid::size_restart(int)
+// the restart's signs to the bodies now defined (once, at the first setup after it)
+void FixRockRigid::apply_restart_signs()
 {
-  return 4;
-}
-
-int FixRockRigid::maxsize_restart()
-{
-  return 4;
+  if (restart_signs.empty()) return;
+  const tagint *molecule = atom->molecule;
+  for (int ibody = 0; ibody < nlocal_body; ibody++) {
+    const int i = body[ibody].ilocal;
+    const auto it = restart_signs.find(molecule[i]);
+    if (it != restart_signs.end())
+      for (int k = 0; k < 3; k++) bsign[i][k] = it->second[k];
+  }
+  restart_signs.clear();
 }
 
 double FixRockRigid::memory_usage()

@@ -13,6 +13,9 @@ FixStyle(rock/rigid,FixRockRigid);
 
 #include "RIGID/fix_rigid_small.h"
 
+#include <array>
+#include <unordered_map>
+
 namespace LAMMPS_NS {
 
 // fix rigid/small whose body force and torque get PFC local damping (doc/physics.md section 6:
@@ -22,6 +25,8 @@ class FixRockRigid : public FixRigidSmall {
   FixRockRigid(class LAMMPS *, int, char **);
   ~FixRockRigid() override;
   void setup(int) override;
+  void setup_pre_neighbor() override;
+  int modify_param(int, char **) override;
   void initial_integrate(int) override;
   void final_integrate() override;
   void grow_arrays(int) override;
@@ -29,10 +34,8 @@ class FixRockRigid : public FixRigidSmall {
   void set_arrays(int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
-  int pack_restart(int, double *) override;
-  void unpack_restart(int, int) override;
-  int size_restart(int) override;
-  int maxsize_restart() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
   double memory_usage() override;
 
  protected:
@@ -43,9 +46,13 @@ class FixRockRigid : public FixRigidSmall {
   int group2bit;
   bool planar;    // integrate planar: turn about z only (no quaternion iteration)
   // on each body's owning atom: the signs of vcm_x, vcm_y, omega_z that the last damped step
-  // used (UNKNOWN before any); setup damps with them, so a second run continues exactly
+  // used (unknown before any); setup damps with them, so a second run continues exactly, and
+  // restart files keep them by molecule ID, so a run read from one does too
   double **bsign = nullptr;
+  std::unordered_map<tagint, std::array<double, 3>> restart_signs;    // read, not yet applied
+  void apply_restart_signs();
   bool resum_forces = false;    // the first step of a run sums the body forces again
+  bool rebuild = false;         // fix_modify rebuild: the next setup derives the bodies anew
   void damp_bodies(bool use_stored);
   void setup_forces();
   void planar_kick(Body *);

@@ -33,6 +33,7 @@
 #include "rock_checkpoint.h"
 
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "input.h"
 #include "platform.h"
@@ -174,16 +175,22 @@ void RockCheckpoint::save(const std::string &base, int nvar, char **vars)
   const std::string previous = comm->me == 0 ? read_var(varsfile, "ckpt_restart") : "";
 
   input->one("write_restart " + restart);
+  // read_restart takes the shrink-wrap margin (SMALL x box length) from the box it reads; a
+  // run that goes on from here takes it the same way, so that both wrap the box alike
+  domain->set_initial_box(0);
 
   if (comm->me == 0) {
     const std::string tmp = varsfile + ".tmp";
     FILE *fp = fopen(tmp.c_str(), "w");
     if (!fp)
       error->one(FLERR, "rock/checkpoint save: cannot open {}: {}", tmp, utils::getsyserror());
+    // the rank grid too: a run that goes on keeps the grid it started with, and read_restart
+    // would choose one from the box it reads (a Brazilian disk cut from a tall specimen is
+    // square): the resume sets it with processors ${ckpt_procs}
     fmt::print(fp,
                "# ROCKDEM checkpoint at step {}\nvariable ckpt_step index {}\n"
-               "variable ckpt_restart index {}\n{}",
-               step, step, restart, body);
+               "variable ckpt_restart index {}\nvariable ckpt_procs string \"{} {} {}\"\n{}",
+               step, step, restart, comm->procgrid[0], comm->procgrid[1], comm->procgrid[2], body);
     if (fclose(fp) != 0 || std::rename(tmp.c_str(), varsfile.c_str()) != 0)
       error->one(FLERR, "rock/checkpoint save: cannot write {}: {}", varsfile,
                  utils::getsyserror());

@@ -3,12 +3,12 @@ part way, after at least one checkpoint, and started again with the same command
 its last checkpoint and ends exactly as an uninterrupted run of the same command on as many
 ranks: the same crack log, time series, final particle dump and RESULT lines, byte for byte.
 
-Why exact: an uninterrupted run with checkpoints goes through the same resume after each
-checkpoint it writes (clear, read the restart, the deck again), so both execute the same
-commands on the same state; the restart holds every double in binary and the deck variables
-are written with 17 digits. (Without that, fix rigid/small rebuilding its bodies on a restart
-and the rebuilt neighbour lists change the force sums by round-off, which the fracture
-amplifies: 1e-4 in sigma_c within 5000 steps on this specimen.)
+Why exact: an uninterrupted run that saves a checkpoint and runs on first makes its state
+what a restart gives (inputs/checkpoint_run.lmp: run 0, clumps derived again, the time series
+opened again, the shrink-wrap margin and the rank grid as read_restart sets them), so both
+execute the same steps on the same state; the restart holds every double in binary and the
+deck variables are written with 17 digits. (Round-off differences would be amplified by the
+fracture: 1e-4 in sigma_c within 5000 steps on this specimen.)
 
 The runs go through rockdem_tools.runner, so "the same command" is the Python driver's call;
 the killed call runs in its own process group and is killed with everything it started."""
@@ -330,3 +330,32 @@ def test_clear_removes_every_checkpoint_restart(lmp, tmp_path):
     assert res.returncode == 0
     assert sorted(p.name for p in d.iterdir() if p.name != "in.deck") == \
         ["ck-300.restartx", "ck-x.restart", "other-100.restart"]
+
+
+def test_a_users_fix_sees_the_whole_loading_through_checkpoints(tmp_path, specimen, lmp):
+    """A fix print a user adds to the compression deck writes every row of the loading although
+    the run saves checkpoints on the way (the loading is one run that saves and goes on), and
+    it changes nothing: the RESULT lines are those of the deck without it."""
+    from conftest import ROOT
+    deck = (ROOT / "inputs" / "compression.lmp").read_text()
+    hook = "include ${root}/inputs/checkpoint_run.lmp\n"
+    assert deck.count(hook) == 1
+    mine = 'fix mine all print 500 "$(step) $(v_sa:%.10g)" file ${out}/mine.txt screen no\n'
+    variables = {"set": PSET, "spec": str(specimen / "specimen.restart"), "speed": 0.2,
+                 "checkpoint": 2000, "out": "out"}
+    results = []
+    for name, text in (("plain", deck), ("user", deck.replace(hook, mine + hook))):
+        prepare(specimen, tmp_path / name / "out")
+        r = lmp(text, variables=variables, subdir=name)
+        assert r.stdout.count("rock/checkpoint: step") >= 2, "the run saved checkpoints"
+        results.append([l for l in r.stdout.splitlines() if l.startswith("RESULT ")])
+    assert results[0] == results[1]
+    got = np.loadtxt(tmp_path / "user" / "out" / "mine.txt", comments="#", ndmin=2)
+    # fix print writes the first step of every run again (LAMMPS's own rule): the steps where
+    # the loading saved and went on come more than once, with the same value
+    steps = np.unique(got[:, 0])
+    ts = rows(tmp_path / "user" / "out" / "timeseries.txt")
+    assert steps[0] <= ts[0, 0] + 500 and steps[-1] == ts[-1, 0]
+    assert set(np.diff(steps)) == {500.0}
+    for s in steps:
+        assert len(set(got[got[:, 0] == s, 1])) == 1
