@@ -221,51 +221,8 @@ def report(folder, outdir=None, set_name=None, R=None, log=None, seconds=None, p
     with open(os.path.join(outdir, "beam.json"), "w") as f:
         json.dump(summary, f, indent=2)
     with open(os.path.join(outdir, "beam.md"), "w") as f:
-        f.write(markdown(summary))
+        from .report import beam_markdown
+        f.write(beam_markdown(summary))
     return summary
 
 
-def _fmt(v, spec=".3g"):
-    return "n/a" if v is None else format(v, spec)
-
-
-def markdown(s):
-    w = s["load_ratio_window"]
-    lines = [f"# Axially compressed beam in four-point bending ({s['set']})", "",
-             f"Specimen {s['L_mm']:.1f} x {s['h_mm']:.1f} mm, {s['disks']} disks; load step "
-             f"{_fmt(s['load_step_kPa'])} kPa of axial stress every {s['load_step_every']} "
-             f"steps; R = {s['ratio_target']}; stop: {s['stop']} after {s['steps']} steps"
-             + (f" ({s['seconds']:.0f} s)." if s.get("seconds") else "."), "",
-             "| quantity | value |", "|---|---|",
-             f"| peak notch stress (required loads, bm_stress) | "
-             f"{s['peak_notch_stress_MPa']:.3f} MPa |",
-             f"| peak notch stress (measured loads) | {_fmt(s['peak_notch_stress_meas_MPa'], '.3f')} MPa |",
-             f"| dilation onset | {_fmt(s['dilation_onset_MPa'], '.3f')} MPa |",
-             f"| load ratio mean (steps {w['from_step']}-{w['to_step']}) | {w['mean']:.4f} |",
-             f"| load ratio max relative deviation | {100 * w['max_rel_dev']:.2f} % |",
-             f"| load ratio rms relative deviation | {100 * w['rms_rel_dev']:.2f} % |",
-             f"| deflection at peak, top / bottom | {s['defl_top_at_peak_mm']:.4f} / "
-             f"{s['defl_bot_at_peak_mm']:.4f} mm |",
-             f"| cracks before peak: tension / shear | {s['tension_cracks_pre_peak']} / "
-             f"{s['shear_cracks_pre_peak']} |",
-             f"| cracks after peak: tension / shear | {s['tension_cracks_post_peak']} / "
-             f"{s['shear_cracks_post_peak']} |", "",
-             "Crack counts per stage (A: to 50 % of the peak notch stress, B: 50-90 %, "
-             "C: 90 % to peak, D: after the peak):", "",
-             "| stage | steps | tension | shear |", "|---|---|---|---|"]
-    for k, v in s["stages"].items():
-        lines.append(f"| {k} | {v['steps'][0]}-{v['steps'][1]} | {v['tension']} | {v['shear']} |")
-    lines += ["", "Circle stresses at the peak (MPa):", "", "| circle | sigma1 | sigma3 |",
-              "|---|---|---|"]
-    for k, v in s["circles_at_peak"].items():
-        lines.append(f"| {k} | {v['sigma1_at_peak_MPa']:.3f} | {v['sigma3_at_peak_MPa']:.3f} |")
-    if s.get("envelope"):
-        e = s["envelope"]
-        lines += ["", f"Envelope drawn on the stress paths: Mohr-Coulomb c = {_fmt(e['c_MPa'])} "
-                  f"MPa, phi = {_fmt(e['phi_deg'])} deg from {e['file']}; dilation locus of "
-                  "doc/parameter-sets.md sigma1 = a sigma_c + b sigma3 with sigma_c the calibrated "
-                  f"uniaxial strength {_fmt(e['sigma_c_MPa'])} MPa."]
-    lines.append("")
-    for k, v in s.get("figures", {}).items():
-        lines.append(f"![{k}]({v})")
-    return "\n".join(lines) + "\n"

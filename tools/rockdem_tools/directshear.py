@@ -285,14 +285,6 @@ CONTRACT_RUN_KEYS = ("sigma_n_MPa", "peak_shear_MPa", "dilation_at_peak_mm",
                      "sigma1_angle_deg", "sigma3_at_peak_MPa", "seconds")
 
 
-def _fmt(v, nd=3):
-    if v is None:
-        return "-"
-    if isinstance(v, float):
-        return "nan" if math.isnan(v) else f"{v:.{nd}g}"
-    return str(v)
-
-
 def analyse_series(run_dirs, outdir, meta=None, json_name="direct-shear.json", plots=True):
     """Analyse every run, fit the envelope, write JSON + report.md + PNGs in outdir."""
     outdir = Path(outdir)
@@ -334,59 +326,8 @@ def analyse_series(run_dirs, outdir, meta=None, json_name="direct-shear.json", p
     summary.update(meta)
     summary["figures"] = figs
     (outdir / json_name).write_text(json.dumps(summary, indent=2, default=float))
-    (outdir / "report.md").write_text(report_markdown(summary))
+    from .report import shear_markdown
+    (outdir / "report.md").write_text(shear_markdown(summary))
     return summary
 
 
-def report_markdown(s):
-    runs = s["runs"]
-    L = ["# Direct shear box: predictions", ""]
-    meta = [f"{k}: {_fmt(s[k]) if isinstance(s[k], float) else s[k]}"
-            for k in ("set", "width_mm", "disks", "seed", "platen_speed_m_s", "gap_mm",
-                      "platen_mm", "ranks", "wall_seconds") if k in s]
-    if meta:
-        L += ["- " + "; ".join(meta), ""]
-    L += [f"Peak envelope (least squares): **c = {_fmt(s['c_MPa'])} MPa, "
-          f"phi = {_fmt(s['phi_deg'])} deg** (r2 = {_fmt(s.get('envelope_r2'))}).", ""]
-    if s.get("c_ge_0p1_MPa") is not None and math.isfinite(s["c_ge_0p1_MPa"]):
-        L += [f"Over sigma_n >= 0.1 MPa only: c = {_fmt(s['c_ge_0p1_MPa'])} MPa, "
-              f"phi = {_fmt(s['phi_ge_0p1_deg'])} deg (r2 = "
-              f"{_fmt(s.get('envelope_ge_0p1_r2'))}).", ""]
-    L += ["| sigma_n (MPa) | peak tau (MPa) | disp at peak (mm) | dilation at peak (um) | "
-          "T/S cracks pre-peak | T/S post-peak | sigma3 at peak (MPa) | stop | s |",
-          "|---|---|---|---|---|---|---|---|---|"]
-    for r in runs:
-        L.append(f"| {_fmt(r['sigma_n_MPa'])} | {_fmt(r['peak_shear_MPa'])} | "
-                 f"{_fmt(r['shear_disp_at_peak_mm'])} | {_fmt(r['dilation_at_peak_mm'] * 1e3)} | "
-                 f"{r['tension_cracks_pre_peak']}/{r['shear_cracks_pre_peak']} | "
-                 f"{r['tension_cracks_post_peak']}/{r['shear_cracks_post_peak']} | "
-                 f"{_fmt(r['sigma3_at_peak_MPa'])} | {r.get('stopped_by')} | "
-                 f"{_fmt(r['seconds'], 4)} |")
-    L += ["", "Fracture-set mean orientations (deg, cumulative cracks at the end of each stage; "
-          "sets 0-45, 45-90, 90-180) and sigma1 direction at the centre circle:", "",
-          "| sigma_n (MPa) | stage | step | shear disp (mm) | cracks T/S | sets (deg) | "
-          "sigma1 angle (deg) |", "|---|---|---|---|---|---|---|"]
-    for r in runs:
-        for st in STAGES:
-            cc = r["stage_crack_counts"][st]
-            sets = ", ".join(_fmt(v) for v in r["fracture_sets_deg"][st])
-            L.append(f"| {_fmt(r['sigma_n_MPa'])} | {st} | {r['stage_steps'][st]} | "
-                     f"{_fmt(r['stage_shear_disp_mm'][st])} | {cc['tension']}/{cc['shear']} | "
-                     f"{sets} | {_fmt(r['sigma1_angle_deg'][st])} |")
-    L += ["", "Normal stress while shearing (platen contact force / W t; target = sigma_n):", "",
-          "| sigma_n (MPa) | mean rel. dev | rms rel. dev | max chunk-mean dev (to peak) | "
-          "max chunk-mean dev (all) | lower-box reaction at peak (MPa) |",
-          "|---|---|---|---|---|---|"]
-    for r in runs:
-        L.append(f"| {_fmt(r['sigma_n_MPa'])} | {_fmt(r['normal_stress_mean_rel_dev'])} | "
-                 f"{_fmt(r['normal_stress_rms_rel_dev'])} | "
-                 f"{_fmt(r['normal_stress_chunk_max_rel_dev_to_peak'])} | "
-                 f"{_fmt(r['normal_stress_chunk_max_rel_dev'])} | "
-                 f"{_fmt(r['box_normal_stress_at_peak_MPa'])} |")
-    L += [""]
-    for f in s.get("figures", []):
-        L.append(f"![{f}]({f})")
-    for r in runs:
-        for f in r.get("figures", []):
-            L.append(f"![{f}]({f})")
-    return "\n".join(L) + "\n"

@@ -534,7 +534,8 @@ def fit(spec, out, force=False, params_dir=None, results_dir=None, evaluate=None
            "date": date, "tool": f"rockdem_tools {__version__}"}
     (out / "fit.json").write_text(json.dumps(rec, indent=1) + "\n")
     plot_convergence(spec, keep, out / "convergence.png")
-    (out / "report.md").write_text(markdown(spec, rec))
+    from .report import fit_markdown
+    (out / "report.md").write_text(fit_markdown(spec, rec))
     if results_dir:
         Path(results_dir).mkdir(parents=True, exist_ok=True)
         (Path(results_dir) / spec["results_json"]).write_text(json.dumps(rec, indent=1) + "\n")
@@ -549,39 +550,3 @@ def plot_convergence(spec, hist, path):
                          title=f"fit {spec['name']}: candidates on seeds {spec['seeds']['fit']}")
 
 
-def markdown(spec, rec):
-    L = [f"# Fit {rec['name']}", "",
-         f"Targets: `{rec['targets_file']}`; start set `{rec['start']}`; written "
-         f"`{rec['params_file']}`; {rec['ensembles']} ensembles, {rec['runs']} LAMMPS runs, "
-         f"{rec['wall_s']:.0f} s of wall time (the ensembles, summed), "
-         f"{rec['cpu_s']:.0f} CPU-seconds.", "",
-         f"## Achieved ({rec['achieved_on']}: {rec['validation_seeds'] or rec['fit_seeds']})",
-         "", "| property | mean | SE | target | tolerance | within |", "|---|---|---|---|---|---|"]
-    for k, a in rec["achieved"].items():
-        if a["mean"] is None:
-            continue
-        tg = ("-", "-", "(not a target)") if a["target"] is None else \
-            (f"{a['target']:g}", f"{a['tol']:.3g}", "yes" if a["within"] else "NO")
-        L.append(f"| {PROPERTIES[k][0]} ({PROPERTIES[k][1]}) | {a['mean']:.4g} | "
-                 f"{a['se'] or 0:.2g} | " + " | ".join(tg) + " |")
-    for k, v in rec.get("also", {}).items():
-        L.append(f"| {k} | {v['mean']:.4g} | {v['se'] or 0:.2g} | - | - | (not a target) |"
-                 if isinstance(v, dict) else f"| {k} | {v} | | | | |")
-    L += ["", "## Fitted micro-parameters", "", "| parameter | start | fitted |", "|---|---|---|"]
-    start = runner.read_parameters(spec["start"])
-    for p, v in rec["params"].items():
-        L.append(f"| {p} | {start[p]:.5g} | {v:.5g} |")
-    L += ["", "## Iterations (fit seeds)", "",
-          "| k | kind | " + " | ".join(spec["free"]) + " | "
-          + " | ".join(spec["targets"]) + " | misfit |",
-          "|" + "---|" * (3 + len(spec["free"]) + len(spec["targets"]))]
-    for it in rec["iterations"]:
-        pv = [it["params"][spec["free"][g]["scales"][0]] for g in spec["free"]]
-        L.append(f"| {it['k']} | {it['kind']} | " + " | ".join(f"{v:.4g}" for v in pv) + " | "
-                 + " | ".join(f"{it['means'][q]:.4g} +- {it['se'][q] or 0:.2g}"
-                              for q in spec["targets"]) + f" | {it['misfit']:.3g} |")
-    L += ["", "(free parameters shown by their first scaled micro-parameter)", "",
-          "![convergence](convergence.png)", "",
-          "The validation ensemble's report with the calibration figures: "
-          "[validation/report.md](validation/report.md).", ""]
-    return "\n".join(L)

@@ -15,6 +15,10 @@ uniaxial tests (sigma3 = 0); sigma_t from the Brazilian tests; c, phi, m_b from 
 fit per seed (that seed's compression peaks at every confinement; HB with sigma_ci = that
 seed's UCS), then mean +- sd over the seeds. A pooled fit over all peaks is reported too.
 sd is the sample standard deviation (ddof = 1); 0 for a single value.
+
+The Markdown reports of the other tools are here too, each a function of the summary its tool
+made: beam_markdown (tools/rockdem beam), shear_markdown (directshear), findings_markdown
+(findings), fit_markdown (fit).
 """
 import json
 import math
@@ -715,3 +719,187 @@ def load_manifest(path):
                 rec[k] = str(path.parent / e[k])
         tests.append(rec)
     return tests, doc
+
+
+# ---------------------------------------------------------------------------
+# the Markdown reports of the other tools (each a function of its summary)
+
+
+def _fmt_beam(v, spec=".3g"):
+    return "n/a" if v is None else format(v, spec)
+
+
+def beam_markdown(s):
+    w = s["load_ratio_window"]
+    lines = [f"# Axially compressed beam in four-point bending ({s['set']})", "",
+             f"Specimen {s['L_mm']:.1f} x {s['h_mm']:.1f} mm, {s['disks']} disks; load step "
+             f"{_fmt_beam(s['load_step_kPa'])} kPa of axial stress every {s['load_step_every']} "
+             f"steps; R = {s['ratio_target']}; stop: {s['stop']} after {s['steps']} steps"
+             + (f" ({s['seconds']:.0f} s)." if s.get("seconds") else "."), "",
+             "| quantity | value |", "|---|---|",
+             f"| peak notch stress (required loads, bm_stress) | "
+             f"{s['peak_notch_stress_MPa']:.3f} MPa |",
+             f"| peak notch stress (measured loads) | {_fmt_beam(s['peak_notch_stress_meas_MPa'], '.3f')} MPa |",
+             f"| dilation onset | {_fmt_beam(s['dilation_onset_MPa'], '.3f')} MPa |",
+             f"| load ratio mean (steps {w['from_step']}-{w['to_step']}) | {w['mean']:.4f} |",
+             f"| load ratio max relative deviation | {100 * w['max_rel_dev']:.2f} % |",
+             f"| load ratio rms relative deviation | {100 * w['rms_rel_dev']:.2f} % |",
+             f"| deflection at peak, top / bottom | {s['defl_top_at_peak_mm']:.4f} / "
+             f"{s['defl_bot_at_peak_mm']:.4f} mm |",
+             f"| cracks before peak: tension / shear | {s['tension_cracks_pre_peak']} / "
+             f"{s['shear_cracks_pre_peak']} |",
+             f"| cracks after peak: tension / shear | {s['tension_cracks_post_peak']} / "
+             f"{s['shear_cracks_post_peak']} |", "",
+             "Crack counts per stage (A: to 50 % of the peak notch stress, B: 50-90 %, "
+             "C: 90 % to peak, D: after the peak):", "",
+             "| stage | steps | tension | shear |", "|---|---|---|---|"]
+    for k, v in s["stages"].items():
+        lines.append(f"| {k} | {v['steps'][0]}-{v['steps'][1]} | {v['tension']} | {v['shear']} |")
+    lines += ["", "Circle stresses at the peak (MPa):", "", "| circle | sigma1 | sigma3 |",
+              "|---|---|---|"]
+    for k, v in s["circles_at_peak"].items():
+        lines.append(f"| {k} | {v['sigma1_at_peak_MPa']:.3f} | {v['sigma3_at_peak_MPa']:.3f} |")
+    if s.get("envelope"):
+        e = s["envelope"]
+        lines += ["", f"Envelope drawn on the stress paths: Mohr-Coulomb c = {_fmt_beam(e['c_MPa'])} "
+                  f"MPa, phi = {_fmt_beam(e['phi_deg'])} deg from {e['file']}; dilation locus of "
+                  "doc/parameter-sets.md sigma1 = a sigma_c + b sigma3 with sigma_c the calibrated "
+                  f"uniaxial strength {_fmt_beam(e['sigma_c_MPa'])} MPa."]
+    lines.append("")
+    for k, v in s.get("figures", {}).items():
+        lines.append(f"![{k}]({v})")
+    return "\n".join(lines) + "\n"
+
+
+def _fmt_shear(v, nd=3):
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return "nan" if math.isnan(v) else f"{v:.{nd}g}"
+    return str(v)
+
+
+def shear_markdown(s):
+    from .directshear import STAGES
+    runs = s["runs"]
+    L = ["# Direct shear box: predictions", ""]
+    meta = [f"{k}: {_fmt_shear(s[k]) if isinstance(s[k], float) else s[k]}"
+            for k in ("set", "width_mm", "disks", "seed", "platen_speed_m_s", "gap_mm",
+                      "platen_mm", "ranks", "wall_seconds") if k in s]
+    if meta:
+        L += ["- " + "; ".join(meta), ""]
+    L += [f"Peak envelope (least squares): **c = {_fmt_shear(s['c_MPa'])} MPa, "
+          f"phi = {_fmt_shear(s['phi_deg'])} deg** (r2 = {_fmt_shear(s.get('envelope_r2'))}).", ""]
+    if s.get("c_ge_0p1_MPa") is not None and math.isfinite(s["c_ge_0p1_MPa"]):
+        L += [f"Over sigma_n >= 0.1 MPa only: c = {_fmt_shear(s['c_ge_0p1_MPa'])} MPa, "
+              f"phi = {_fmt_shear(s['phi_ge_0p1_deg'])} deg (r2 = "
+              f"{_fmt_shear(s.get('envelope_ge_0p1_r2'))}).", ""]
+    L += ["| sigma_n (MPa) | peak tau (MPa) | disp at peak (mm) | dilation at peak (um) | "
+          "T/S cracks pre-peak | T/S post-peak | sigma3 at peak (MPa) | stop | s |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    for r in runs:
+        L.append(f"| {_fmt_shear(r['sigma_n_MPa'])} | {_fmt_shear(r['peak_shear_MPa'])} | "
+                 f"{_fmt_shear(r['shear_disp_at_peak_mm'])} | {_fmt_shear(r['dilation_at_peak_mm'] * 1e3)} | "
+                 f"{r['tension_cracks_pre_peak']}/{r['shear_cracks_pre_peak']} | "
+                 f"{r['tension_cracks_post_peak']}/{r['shear_cracks_post_peak']} | "
+                 f"{_fmt_shear(r['sigma3_at_peak_MPa'])} | {r.get('stopped_by')} | "
+                 f"{_fmt_shear(r['seconds'], 4)} |")
+    L += ["", "Fracture-set mean orientations (deg, cumulative cracks at the end of each stage; "
+          "sets 0-45, 45-90, 90-180) and sigma1 direction at the centre circle:", "",
+          "| sigma_n (MPa) | stage | step | shear disp (mm) | cracks T/S | sets (deg) | "
+          "sigma1 angle (deg) |", "|---|---|---|---|---|---|---|"]
+    for r in runs:
+        for st in STAGES:
+            cc = r["stage_crack_counts"][st]
+            sets = ", ".join(_fmt_shear(v) for v in r["fracture_sets_deg"][st])
+            L.append(f"| {_fmt_shear(r['sigma_n_MPa'])} | {st} | {r['stage_steps'][st]} | "
+                     f"{_fmt_shear(r['stage_shear_disp_mm'][st])} | {cc['tension']}/{cc['shear']} | "
+                     f"{sets} | {_fmt_shear(r['sigma1_angle_deg'][st])} |")
+    L += ["", "Normal stress while shearing (platen contact force / W t; target = sigma_n):", "",
+          "| sigma_n (MPa) | mean rel. dev | rms rel. dev | max chunk-mean dev (to peak) | "
+          "max chunk-mean dev (all) | lower-box reaction at peak (MPa) |",
+          "|---|---|---|---|---|---|"]
+    for r in runs:
+        L.append(f"| {_fmt_shear(r['sigma_n_MPa'])} | {_fmt_shear(r['normal_stress_mean_rel_dev'])} | "
+                 f"{_fmt_shear(r['normal_stress_rms_rel_dev'])} | "
+                 f"{_fmt_shear(r['normal_stress_chunk_max_rel_dev_to_peak'])} | "
+                 f"{_fmt_shear(r['normal_stress_chunk_max_rel_dev'])} | "
+                 f"{_fmt_shear(r['box_normal_stress_at_peak_MPa'])} |")
+    L += [""]
+    for f in s.get("figures", []):
+        L.append(f"![{f}]({f})")
+    for r in runs:
+        for f in r.get("figures", []):
+            L.append(f"![{f}]({f})")
+    return "\n".join(L) + "\n"
+
+
+def findings_markdown(par, findings, sweep_seconds=None):
+    st = par.get("studies", {})
+    lines = ["# Parametric study: why clumps (doc/parameter-sets.md findings 1-9)", "",
+             "Generated by `python3 -m rockdem_tools findings` from "
+             "`doc/results/parametric.json` (the sweeps of `inputs/sweeps/*.yaml`, run with "
+             "`tools/rockdem sweep`) and `doc/results/calibration-ldb-clumped.json`. Each point "
+             "is the mean ± sd over the seeds of one specimen per seed; the verdict follows the "
+             "rule in its row. The rules were written before the runs; rule 5 was tightened "
+             "after them (a 1 % fall of the ratio had counted as 'lower').", ""]
+    if st:
+        any_s = next(iter(st.values()))
+        lines += [f"Specimens {any_s['width_mm']:g} x {any_s['height_mm']:g} mm, compression "
+                  f"{any_s['platen_speed_m_s']:g} m/s, Brazilian {any_s['brazilian_speed_m_s']:g} "
+                  f"m/s (the reference's speeds; bench/results/quasistatic.json shows 0.2 m/s is "
+                  f"not quasi-static for sulfaset-clumped's sigma_c; for ldb-parametric it is "
+                  f"within 2 %, see the discussion). Seeds per point: "
+                  + ", ".join(f"{k} {v['seeds']}" for k, v in st.items()) + "."]
+        if sweep_seconds:
+            lines[-1] += (f" Run time of the whole study: {sweep_seconds / 60:.0f} min (2 runs side "
+                          f"by side; their use of both cores: bench/results/sweep.json).")
+        lines.append("")
+    lines += ["| # | finding (reference) | this package | verdict | rule |", "|---|---|---|---|---|"]
+    for x in findings:
+        lines.append(f"| {x['n']} | {x['claim']} | {x['got']} | {x['verdict']} | {x['rule']} |")
+    lines.append("")
+    for name, s in st.items():
+        lines.append(f"![{name}](parametric/{name}.png)")
+    lines.append("")
+    return "\n".join(lines)
+
+
+def fit_markdown(spec, rec):
+    from . import runner
+    from .fit import PROPERTIES
+    L = [f"# Fit {rec['name']}", "",
+         f"Targets: `{rec['targets_file']}`; start set `{rec['start']}`; written "
+         f"`{rec['params_file']}`; {rec['ensembles']} ensembles, {rec['runs']} LAMMPS runs, "
+         f"{rec['wall_s']:.0f} s of wall time (the ensembles, summed), "
+         f"{rec['cpu_s']:.0f} CPU-seconds.", "",
+         f"## Achieved ({rec['achieved_on']}: {rec['validation_seeds'] or rec['fit_seeds']})",
+         "", "| property | mean | SE | target | tolerance | within |", "|---|---|---|---|---|---|"]
+    for k, a in rec["achieved"].items():
+        if a["mean"] is None:
+            continue
+        tg = ("-", "-", "(not a target)") if a["target"] is None else \
+            (f"{a['target']:g}", f"{a['tol']:.3g}", "yes" if a["within"] else "NO")
+        L.append(f"| {PROPERTIES[k][0]} ({PROPERTIES[k][1]}) | {a['mean']:.4g} | "
+                 f"{a['se'] or 0:.2g} | " + " | ".join(tg) + " |")
+    for k, v in rec.get("also", {}).items():
+        L.append(f"| {k} | {v['mean']:.4g} | {v['se'] or 0:.2g} | - | - | (not a target) |"
+                 if isinstance(v, dict) else f"| {k} | {v} | | | | |")
+    L += ["", "## Fitted micro-parameters", "", "| parameter | start | fitted |", "|---|---|---|"]
+    start = runner.read_parameters(spec["start"])
+    for p, v in rec["params"].items():
+        L.append(f"| {p} | {start[p]:.5g} | {v:.5g} |")
+    L += ["", "## Iterations (fit seeds)", "",
+          "| k | kind | " + " | ".join(spec["free"]) + " | "
+          + " | ".join(spec["targets"]) + " | misfit |",
+          "|" + "---|" * (3 + len(spec["free"]) + len(spec["targets"]))]
+    for it in rec["iterations"]:
+        pv = [it["params"][spec["free"][g]["scales"][0]] for g in spec["free"]]
+        L.append(f"| {it['k']} | {it['kind']} | " + " | ".join(f"{v:.4g}" for v in pv) + " | "
+                 + " | ".join(f"{it['means'][q]:.4g} +- {it['se'][q] or 0:.2g}"
+                              for q in spec["targets"]) + f" | {it['misfit']:.3g} |")
+    L += ["", "(free parameters shown by their first scaled micro-parameter)", "",
+          "![convergence](convergence.png)", "",
+          "The validation ensemble's report with the calibration figures: "
+          "[validation/report.md](validation/report.md).", ""]
+    return "\n".join(L)
