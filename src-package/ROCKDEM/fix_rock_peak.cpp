@@ -22,6 +22,7 @@
 #include "variable.h"
 
 #include <cstring>
+#include <numeric>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -39,9 +40,9 @@ FixRockPeak::FixRockPeak(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
         "fix rock/peak (N v_peaked [v_companion ...] [start S] [until v_EVENT] [snapshot K FILE "
         "COLUMNS])",
         error);
-  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
-  if (nevery <= 0)
-    error->all(FLERR, "Fix rock/peak: N = {} must be > 0 (steps between samples)", nevery);
+  every = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (every <= 0)
+    error->all(FLERR, "Fix rock/peak: N = {} must be > 0 (steps between samples)", every);
   int iarg = 4;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "start") == 0) {
@@ -60,11 +61,9 @@ FixRockPeak::FixRockPeak(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
     } else if (strcmp(arg[iarg], "snapshot") == 0) {
       if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix rock/peak snapshot", error);
       snap_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (snap_every <= 0 || snap_every % nevery != 0)
-        error->all(FLERR,
-                   "Fix rock/peak: snapshot K = {} must be a positive multiple of N = {} (a "
-                   "snapshot follows a sample)",
-                   snap_every, nevery);
+      if (snap_every <= 0)
+        error->all(FLERR, "Fix rock/peak: snapshot K = {} must be > 0 (steps between checks)",
+                   snap_every);
       snap_file = arg[iarg + 2];
       snap_columns = arg[iarg + 3];
       if (snap_columns.find_first_not_of(" \t") == std::string::npos)
@@ -84,6 +83,8 @@ FixRockPeak::FixRockPeak(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
   }
   if (names.empty())
     error->all(FLERR, "Fix rock/peak needs at least one v_NAME (the variable whose peak it keeps)");
+  // called on the samples and on the snapshot checks
+  nevery = snap_every > 0 ? std::gcd(every, snap_every) : every;
   ivars.assign(names.size(), -1);
   values.assign(names.size(), 0.0);
   peak = ROCKDEM::RunningPeak(static_cast<int>(names.size()) - 1);
@@ -120,8 +121,7 @@ void FixRockPeak::init()
       error->all(FLERR, "Fix rock/peak: until variable {} is not equal-style", until);
   }
   // the computes the variables may use are invoked on the next sample
-  const bigint next = (update->ntimestep / nevery) * nevery + nevery;
-  modify->addstep_compute_all(update->ntimestep % nevery ? next : update->ntimestep);
+  modify->addstep_compute_all(update->ntimestep % every ? next_sample() : update->ntimestep);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -129,13 +129,18 @@ void FixRockPeak::init()
 void FixRockPeak::setup(int)
 {
   // the first step of a run is a row of the series when it is a multiple of N
-  if (update->ntimestep % nevery == 0) sample();
+  if (update->ntimestep % every == 0) sample();
 }
 
 void FixRockPeak::end_of_step()
 {
-  sample();
+  if (update->ntimestep % every == 0) sample();
   if (snap_every > 0 && update->ntimestep % snap_every == 0) snapshot();
+}
+
+bigint FixRockPeak::next_sample() const
+{
+  return (update->ntimestep / every) * every + every;
 }
 
 /* ----------------------------------------------------------------------
@@ -149,7 +154,7 @@ void FixRockPeak::snapshot()
   modify->clearstep_compute();
   input->one(fmt::format("write_dump {} custom {} {} modify sort id", group->names[igroup],
                          snap_file, snap_columns));
-  modify->addstep_compute(update->ntimestep + nevery);
+  modify->addstep_compute(next_sample());
 }
 
 void FixRockPeak::sample()
@@ -164,7 +169,7 @@ void FixRockPeak::sample()
         input->variable->compute_equal(iuntil) != 0.0)
       peak.freeze(values[0]);
   }
-  modify->addstep_compute(step + nevery);
+  modify->addstep_compute(step + every);
 }
 
 /* ----------------------------------------------------------------------

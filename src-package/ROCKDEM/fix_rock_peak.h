@@ -34,6 +34,8 @@ class FixRockPeak : public Fix {
  private:
   void sample();
   void snapshot();
+  bigint next_sample() const;
+  int every;    // N: steps between samples (nevery also serves the snapshot checks)
 
   std::vector<std::string> names;    // the equal-style variables, first the peaked one
   std::vector<int> ivars;

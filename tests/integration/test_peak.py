@@ -110,7 +110,7 @@ def test_restart_with_other_companions_is_an_error(lmp):
     ("10 v_s start -1", "start = -1 must be >= 0"),
     ("10 v_s until s", "until s must be v_NAME"),
     ("10 start 5", "needs at least one v_NAME"),
-    ("10 v_s snapshot 15 p.dump 'id x'", "snapshot K = 15 must be a positive multiple of N = 10"),
+    ("10 v_s snapshot 0 p.dump 'id x'", "snapshot K = 0 must be > 0"),
     ("10 v_s snapshot 20 p.dump ' '", "snapshot needs its columns"),
     ("10 v_s snapshot 20 p.dump", "Illegal fix rock/peak snapshot"),
 ])
@@ -121,13 +121,15 @@ def test_bad_input_is_a_clear_error(lmp, args, text):
     assert text in r.error_message(), r.error_message()
 
 
-def test_snapshot_is_the_first_check_after_the_peak(lmp, tmp_path):
+@pytest.mark.parametrize("k", [100, 35])
+def test_snapshot_is_the_first_check_after_the_peak(lmp, tmp_path, k):
     """snapshot K: the dump file ends as the group on the first multiple of K at or after the
-    peak's sample, written during one run (write_dump custom, sorted by ID)."""
-    deck = base() + "fix pk all rock/peak 10 v_s v_c snapshot 100 peak.dump \"id x y\"\nrun 400\n" + PRINT
-    r = lmp(deck)
+    peak's sample, written during one run (write_dump custom, sorted by ID); K need not be a
+    multiple of N, and the samples stay on the multiples of N."""
+    deck = base() + f"fix pk all rock/peak 10 v_s v_c snapshot {k} peak.dump \"id x y\"\nrun 400\n" + PRINT
+    r = lmp(deck, subdir=f"k{k}")
     s, c, step, n, _, _ = expected(400)
-    assert values(r)[2] == step
-    lines = (tmp_path / "run" / "peak.dump").read_text().splitlines()
-    assert lines[0] == "ITEM: TIMESTEP" and int(lines[1]) == -(-int(step) // 100) * 100
+    assert values(r)[:4] == pytest.approx([s, c, step, n], rel=1e-12)
+    lines = (tmp_path / f"k{k}" / "peak.dump").read_text().splitlines()
+    assert lines[0] == "ITEM: TIMESTEP" and int(lines[1]) == -(-int(step) // k) * k
     assert lines[lines.index("ITEM: ATOMS id x y") + 1].split()[0] == "1"
