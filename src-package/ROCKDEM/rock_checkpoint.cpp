@@ -248,6 +248,18 @@ void RockCheckpoint::check(const std::string &base)
       std::istringstream ls(line);
       std::string w1, w2, name, value;
       if (!(ls >> w1 >> w2 >> name)) continue;
+      // the rank grid: a resume runs on as many ranks (the deck gives the grid to processors)
+      if (w1 == "variable" && w2 == "ckpt_procs") {
+        long long p[3] = {0, 0, 0};
+        std::string rest = line.substr(line.find('"') + 1);
+        if (sscanf(rest.c_str(), "%lld %lld %lld", &p[0], &p[1], &p[2]) == 3 &&
+            p[0] * p[1] * p[2] != comm->nprocs)
+          msg = fmt::format("{} was saved on {} ranks (grid {} {} {}), this run has {}: a "
+                            "resume must run on {} ranks (or remove {})",
+                            varsfile, p[0] * p[1] * p[2], p[0], p[1], p[2], comm->nprocs,
+                            p[0] * p[1] * p[2], varsfile);
+        continue;
+      }
       if (w1 == "#" && w2 == "match-prefix") {
         prefixes.push_back(name);
         continue;

@@ -121,15 +121,16 @@ def test_bad_input_is_a_clear_error(lmp, args, text):
     assert text in r.error_message(), r.error_message()
 
 
-@pytest.mark.parametrize("k", [100, 35])
-def test_snapshot_is_the_first_check_after_the_peak(lmp, tmp_path, k):
+@pytest.mark.parametrize("k,np_ranks", [(100, 1), (35, 1), (35, 2)])
+def test_snapshot_is_the_first_check_after_the_peak(lmp, tmp_path, k, np_ranks):
     """snapshot K: the dump file ends as the group on the first multiple of K at or after the
     peak's sample, written during one run (write_dump custom, sorted by ID); K need not be a
     multiple of N, and the samples stay on the multiples of N."""
     deck = base() + f"fix pk all rock/peak 10 v_s v_c snapshot {k} peak.dump \"id x y\"\nrun 400\n" + PRINT
-    r = lmp(deck, subdir=f"k{k}")
+    r = lmp(deck, np_ranks=np_ranks, subdir=f"k{k}")
     s, c, step, n, _, _ = expected(400)
     assert values(r)[:4] == pytest.approx([s, c, step, n], rel=1e-12)
     lines = (tmp_path / f"k{k}" / "peak.dump").read_text().splitlines()
+    assert int(lines[3]) == 2    # both disks, gathered from every rank
     assert lines[0] == "ITEM: TIMESTEP" and int(lines[1]) == -(-int(step) // k) * k
     assert lines[lines.index("ITEM: ATOMS id x y") + 1].split()[0] == "1"

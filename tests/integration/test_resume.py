@@ -320,6 +320,22 @@ def test_checkpoint_errors(lmp, line, msg):
     assert res.returncode != 0 and msg in (res.error_message() or ""), res.output[-500:]
 
 
+def test_resume_on_other_ranks_is_refused(lmp, tmp_path):
+    """A checkpoint names its rank grid; check on another number of ranks stops with an error
+    naming both counts (LAMMPS's own processors error would name neither the checkpoint nor
+    the fix)."""
+    d = tmp_path / "ranks"
+    d.mkdir()
+    (d / "ck.vars").write_text('variable ckpt_step index 100\nvariable ckpt_restart index '
+                               'ck-100.restart\nvariable ckpt_procs string "1 2 1"\n')
+    res = lmp("rock/checkpoint check ck\n", subdir="ranks", check=False)
+    assert res.returncode != 0
+    assert "ck.vars was saved on 2 ranks (grid 1 2 1), this run has 1: a resume must run on " \
+        "2 ranks" in (res.error_message() or ""), res.output[-500:]
+    res = lmp("rock/checkpoint check ck\n", subdir="ranks", np_ranks=2)
+    assert res.returncode == 0
+
+
 def test_clear_removes_every_checkpoint_restart(lmp, tmp_path):
     d = tmp_path / "clear"
     d.mkdir()

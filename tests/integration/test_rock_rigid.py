@@ -9,9 +9,9 @@ R = 1.0e-3
 RHO = 2650.0
 
 
-def two_disk_clump(y2=0.0):
+def two_disk_clump(y2=0.0, newton="on"):
     """Two touching disks of one molecule (one clump), the contact pair style."""
-    return header() + f"""
+    return header(newton=newton) + f"""
 region box block -0.05 0.05 -0.05 0.05 -0.5 0.5
 create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
 create_atoms 1 single 0.0 0.0 0.0
@@ -254,10 +254,10 @@ def test_bad_integrate(lmp):
             in res.error_message())
 
 
-def wall_push_deck(chunks):
+def wall_push_deck(chunks, newton="on"):
     """A 2-disk clump pushed by a rock/wall defined after the rigid fix (as the test decks'
     platens are), damped as a body; the loading in `chunks` runs of equal length."""
-    d = two_disk_clump(0.5 * R) + f"""fix rb all rock/rigid damping 0.7 molecule
+    d = two_disk_clump(0.5 * R, newton) + f"""fix rb all rock/rigid damping 0.7 molecule
 fix w all rock/wall kn 1.4e9 ks 0 mu 0 points {-1.05 * R} 0.01 {-1.05 * R} -0.01 velocity 1.0 0
 fix 2d all enforce2d
 timestep 1e-7
@@ -269,17 +269,40 @@ thermo 100
     return d
 
 
-def test_run_boundaries_do_not_kick_the_bodies(lmp):
+@pytest.mark.parametrize("newton,nranks", [("on", 1), ("off", 1), ("on", 2), ("off", 2)])
+def test_run_boundaries_do_not_kick_the_bodies(lmp, newton, nranks):
     """A run's setup sums the body forces before the wall fix adds its own; the first step of
     the next run must still see the wall: the same loading in 1, 4 and 12 runs ends the same to
     round-off (a run start that dropped the wall force for one step would move the velocity by
     about a step's impulse per run start, 1e-3 of it here)."""
     states = []
     for n in (1, 4, 12):
-        r = lmp(wall_push_deck(n), subdir=f"c{n}")
+        r = lmp(wall_push_deck(n, newton), np_ranks=nranks, subdir=f"c{n}")
         states.append([l for l in r.stdout.splitlines() if l.startswith("STATE ")][-1])
     vals = [[float(v) for v in st.split()[1:]] for st in states]
     assert vals[0][2] > 0.1, "the wall never pushed the clump"
     for v in vals[1:]:
         for a, b in zip(v, vals[0]):
             assert a == pytest.approx(b, rel=1e-12, abs=1e-20), states
+
+
+@pytest.mark.parametrize("nranks", [1, 2])
+def test_wall_push_continues_across_a_restart(lmp, tmp_path, nranks):
+    """The pushed clump read from a restart half way (bodies and the wall's state from the file,
+    the fixes defined again in the same order) ends as the run that went on, to round-off.
+    (Its velocity keeps its sign, so this does not tell the body damping signs of the restart
+    from those of the velocity; the direct shear's resumes measure that, doc/fix_rock_rigid.rst.)"""
+    ref = lmp(wall_push_deck(1), np_ranks=nranks, subdir="ref")
+    first = wall_push_deck(2).replace("run 1200\nrun 1200\n",
+                                      "run 1200\nwrite_restart half.restart\n")
+    lmp(first, np_ranks=nranks, subdir="half")
+    deck = wall_push_deck(2)
+    setup = deck[deck.index("fix rb all"):deck.index("run 1200")]
+    second = (f"atom_modify map array\nread_restart {tmp_path / 'half' / 'half.restart'}\n"
+              f"comm_modify vel yes cutoff {6 * R}\nneigh_modify exclude molecule/intra all\n"
+              + setup + "run 1200\n" + deck[deck.index('print "STATE'):])
+    res = lmp(second, np_ranks=nranks, subdir="second")
+    a, b = ([float(v) for v in [l for l in r.stdout.splitlines() if l.startswith("STATE ")][-1]
+             .split()[1:]] for r in (ref, res))
+    assert a[2] > 0.1
+    assert b == pytest.approx(a, rel=1e-12, abs=1e-20)
